@@ -3,6 +3,7 @@
 #
 #   furuta_add_model(<target> SPEC <file>
 #                    [NAME <name>] [FLOAT] [BAKE_PARAMETERS]
+#                    [CONTROLLER [CONTROLLER_CONFIG <file>]]
 #                    [SET <NAME=VALUE>...] [OUTPUT_DIR <dir>])
 #
 #   SPEC             the model's YAML spec; a relative path is taken from
@@ -12,6 +13,10 @@
 #                    C++ identifier.
 #   FLOAT            Scalar = float instead of double (--float).
 #   BAKE_PARAMETERS  parameter values written into the kernels as numbers (--bake-parameters).
+#   CONTROLLER       also the firmware controller, <name>_controller.hpp/.cpp (--controller):
+#                    the model is then written float (unless the config says double) with its
+#                    parameters baked in, and FLOAT/BAKE_PARAMETERS have no effect.
+#   CONTROLLER_CONFIG  the controller's YAML config (docs/firmware.md); default: the thesis's.
 #   SET              parameter overrides NAME=VALUE, passed on as --set NAME=VALUE.
 #   OUTPUT_DIR       where <name>.hpp and <name>.cpp are written (default:
 #                    ${CMAKE_CURRENT_BINARY_DIR}/furuta_generated/<target>; a relative path is
@@ -25,9 +30,10 @@ include_guard(GLOBAL)
 
 function(furuta_add_model target)
   set(usage "furuta_add_model(<target> SPEC <file> [NAME <name>] [FLOAT] [BAKE_PARAMETERS] "
-            "[SET <NAME=VALUE>...] [OUTPUT_DIR <dir>])")
+            "[CONTROLLER [CONTROLLER_CONFIG <file>]] [SET <NAME=VALUE>...] [OUTPUT_DIR <dir>])")
   string(JOIN "" usage ${usage})
-  cmake_parse_arguments(PARSE_ARGV 1 arg "FLOAT;BAKE_PARAMETERS" "SPEC;NAME;OUTPUT_DIR" "SET")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "FLOAT;BAKE_PARAMETERS;CONTROLLER"
+                        "SPEC;NAME;OUTPUT_DIR;CONTROLLER_CONFIG" "SET")
 
   # --- Arguments --------------------------------------------------------------------------
   if(arg_UNPARSED_ARGUMENTS)
@@ -89,6 +95,25 @@ function(furuta_add_model target)
   set(header "${out_dir}/${name}.hpp")
   set(source "${out_dir}/${name}.cpp")
   set(generate_args generate "${spec}" -o "${out_dir}" --name "${name}")
+  set(outputs "${header}" "${source}")
+  set(depends "${spec}" furuta::furuta)
+  if(DEFINED arg_CONTROLLER_CONFIG AND NOT arg_CONTROLLER)
+    message(FATAL_ERROR "furuta_add_model(${target}): CONTROLLER_CONFIG needs CONTROLLER\n"
+                        "Usage: ${usage}")
+  endif()
+  if(arg_CONTROLLER)
+    # The firmware controller and the model it needs (float unless its config says double,
+    # parameters baked in): <name>_controller.hpp/.cpp beside <name>.hpp/.cpp.
+    list(APPEND outputs "${out_dir}/${name}_controller.hpp" "${out_dir}/${name}_controller.cpp")
+    if(DEFINED arg_CONTROLLER_CONFIG)
+      cmake_path(ABSOLUTE_PATH arg_CONTROLLER_CONFIG BASE_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+                 NORMALIZE OUTPUT_VARIABLE controller_config)
+      list(APPEND generate_args --controller "${controller_config}")
+      list(APPEND depends "${controller_config}")
+    else()
+      list(APPEND generate_args --controller)
+    endif()
+  endif()
   if(arg_FLOAT)
     list(APPEND generate_args --float)
   endif()
@@ -102,15 +127,15 @@ function(furuta_add_model target)
 
   cmake_path(GET spec FILENAME spec_name)
   add_custom_command(
-    OUTPUT "${header}" "${source}"
+    OUTPUT ${outputs}
     COMMAND $<TARGET_FILE:furuta::furuta> ${generate_args}
-    DEPENDS "${spec}" furuta::furuta
+    DEPENDS ${depends}
     COMMENT "Generating furuta model ${name} from ${spec_name}"
     VERBATIM)
 
   # --- Library ----------------------------------------------------------------------------
   add_library(${target} STATIC)
-  target_sources(${target} PRIVATE "${header}" "${source}")
+  target_sources(${target} PRIVATE ${outputs})
   target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${out_dir}>")
   # The header uses C++17 (inline constexpr variables).
   target_compile_features(${target} PUBLIC cxx_std_17)

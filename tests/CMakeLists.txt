@@ -13,7 +13,7 @@ function(furuta_add_gtest name)
 endfunction()
 
 foreach(area IN ITEMS spec runtime modeler generated cli physics consumer control estimation
-                      simulation scenarios)
+                      simulation scenarios controller swingup firmware)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "furuta/modeler/controller_export.hpp"
 #include "furuta/modeler/emit_cpp.hpp"
 
 namespace furuta::cli {
@@ -16,6 +17,8 @@ struct GenerateOptions {
   bool quiet = false;
   std::string basis = "cumulative";
   bool libm_trig = false;
+  bool controller = false;
+  std::string controller_config;
 };
 
 int run_generate(const GenerateOptions& o) {
@@ -28,6 +31,21 @@ int run_generate(const GenerateOptions& o) {
   emit.codegen.basis = o.basis == "joint"        ? CodegenOptions::Basis::kJoint
                        : o.basis == "cumulative" ? CodegenOptions::Basis::kCumulative
                                                  : CodegenOptions::Basis::kAuto;
+  if (o.controller) {
+    const ControllerConfig config = o.controller_config.empty()
+                                        ? default_controller_config()
+                                        : load_controller_config(o.controller_config);
+    const ControllerFiles c = generate_controller(spec, config, o.name);
+    write_files_atomically(o.out_dir, {{c.model.header_name, c.model.header},
+                                       {c.model.source_name, c.model.source},
+                                       {c.controller.header_name, c.controller.header},
+                                       {c.controller.source_name, c.controller.source}});
+    if (!o.quiet)
+      std::cout << "wrote " << o.out_dir << "/" << c.controller.header_name << ", "
+                << c.controller.source_name << ", " << c.model.header_name << " and "
+                << c.model.source_name << "\n";
+    return 0;
+  }
   const GeneratedFiles files = generate_cpp(spec, emit);
   write_files_atomically(o.out_dir, {{files.header_name, files.header},
                                      {files.source_name, files.source}});
@@ -57,8 +75,16 @@ void add_generate_command(CLI::App& app) {
   cmd->add_flag("--libm-trig", o->libm_trig,
                 "Call std::sin and std::cos instead of the generated sin_cos() (one reduction "
                 "and polynomial pair per angle)");
+  cmd->add_option("--controller", o->controller_config,
+                  "Also write the firmware controller (<name>_controller.hpp/.cpp: EKF, LQR, "
+                  "swing-up, safety) with the model it needs; CONFIG optional (YAML, see "
+                  "docs/firmware.md)")
+      ->expected(0, 1);
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
-  cmd->callback([o] { exit_code() = run_guarded([o] { return run_generate(*o); }); });
+  cmd->callback([o, cmd] {
+    o->controller = cmd->count("--controller") > 0;
+    exit_code() = run_guarded([o] { return run_generate(*o); });
+  });
 }
 
 }  // namespace furuta::cli

@@ -1,0 +1,8 @@
+# The exported firmware controller, compiled as plain C++ on the host, against the CVODE
+# plant (software in the loop), and its safety behaviour.
+furuta_add_model(single_fw_controller SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_single.yaml
+                 NAME furuta_single_fw CONTROLLER)
+target_compile_options(single_fw_controller PRIVATE -Wall -Wextra -Wpedantic -Werror -fno-exceptions -fno-rtti)
+furuta_add_gtest(controller_sil_test SOURCES controller_sil_test.cpp
+                 LIBS single_fw_controller furuta::furuta_single furuta::modeler)
+furuta_add_gtest(controller_config_test SOURCES controller_config_test.cpp LIBS furuta::modeler)
