@@ -63,6 +63,7 @@ nlohmann::json run_json(const ScenarioRun& run, const std::vector<std::string>& 
   j["completed"] = run.summary.completed;
   if (!run.summary.completed) j["stop_reason"] = run.summary.stop_reason;
   j["final_state"] = to_json(run.summary.final_state);
+  for (const auto& [key, value] : run.figures) j[key] = number_or_null(value);
   return j;
 }
 
@@ -110,6 +111,7 @@ int run(const Options& o) {
   // The first run's outcome at the top level, for one-run scenarios.
   for (const char* key : {"settling_time", "max_abs_u", "rms_estimation_error", "stayed_up"})
     j[key] = j["runs"][0][key];
+  for (const auto& [key, value] : r.runs[0].figures) j[key] = j["runs"][0][key];
   j["figures"] = r.figures;
   j["notes"] = r.notes;
   if (!o.plot.empty()) j["plot"] = o.plot;
@@ -125,7 +127,12 @@ int run(const Options& o) {
               << ", "
               << (rj["settling_time"].is_null() ? std::string("not settled within the band")
                                                 : "settled in " + rj["settling_time"].dump() + " s")
-              << ", max |u| " << rj["max_abs_u_applied"][0].get<double>() << " N m\n";
+              << ", max |u| " << rj["max_abs_u_applied"][0].get<double>() << " N m";
+    if (rj.contains("catch_time"))
+      std::cout << (rj["catch_time"].is_null() ? std::string(", never caught")
+                                               : ", caught at " + rj["catch_time"].dump() + " s after " +
+                                                     std::to_string(rj["swings"].get<int>()) + " swings");
+    std::cout << "\n";
     if (rj.contains("stop_reason")) std::cout << "    stopped: " << rj["stop_reason"].get<std::string>() << "\n";
   }
   for (const auto& n : r.notes) std::cout << "  note: " << n << "\n";

@@ -57,6 +57,7 @@ SimulationLog run_closed_loop(Plant& plant, Controller& controller, const Eigen:
     row.u_applied = plant.applied_input();
     row.mode = out.mode;
     row.energy = model.energy(row.x);
+    row.potential = model.potential(row.x);
     log.append(std::move(row));
   }
   log.set_final(plant.time(), plant.state());

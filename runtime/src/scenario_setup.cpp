@@ -70,7 +70,7 @@ ScenarioRun simulate(const Setup& s, const RunSpec& r) {
   SimulationLog log = run_closed_loop(plant, *controller, r.x0, r.duration);
   SimulationSummary summary = summarize(log, r.summary);
   return ScenarioRun{r.label, r.sensor_noise, r.actuator_noise, r.counts_per_rev, std::move(log),
-                     std::move(summary)};
+                     std::move(summary), {}};
 }
 
 std::unique_ptr<StateEstimator> make_ekf(const Setup& s, const Plant& plant, double sensor_noise,

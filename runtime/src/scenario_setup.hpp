@@ -80,6 +80,9 @@ SummaryOptions upright_summary(const Setup& s);
 PlotSpec response_plot(const Setup& s, const std::string& title, const std::vector<ScenarioRun>& runs,
                        bool estimates);
 
+/// Swing-up from hanging at rest to balance (thesis §2.4): scenario_swingup.cpp.
+ScenarioResult swing_up_scenario(const Setup& s);
+
 /// Copies the gain's entries into figures as K_0, K_1, … and its closed-loop poles' largest
 /// modulus.
 void record_gain(ScenarioResult& r, const LqrResult& lqr);

@@ -256,6 +256,8 @@ const std::vector<Entry>& entries() {
       {{"quantization", "nonlinear, encoders of 256 / 512 / 1024 counts, sigma_v = sigma_w = 0.01 (figs. 25-26)"},
        [](const Setup& s) { return sweep(s, "Encoder quantisation", "counts", {256, 512, 1024}, 0.01, 0.01, 512); }},
       {{"velocity-estimate", "nonlinear, true against estimated velocity and the estimation error (fig. 27)"}, velocity_estimate},
+      {{"swingup", "single: energy swing-up from hanging, the switch to LQR + EKF, ideal and 512-count "
+                   "sensors with noise, and the thesis's law (figs. 33-35)"}, swing_up_scenario},
       {{"double-lqr-ekf", "nonlinear double: LQR + EKF, sigma_v = 0.001, sigma_w = 0.0001, 1024 counts, Q2 = 1 and 200 (figs. 28-31)"}, double_lqr_ekf},
   };
   return e;

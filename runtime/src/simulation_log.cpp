@@ -81,6 +81,7 @@ std::vector<std::string> SimulationLog::csv_header() const {
   for (const std::string& s : input_names(nu_, "_applied")) h.push_back(s);
   h.push_back("mode");
   h.push_back("energy");
+  h.push_back("potential");
   return h;
 }
 
@@ -98,6 +99,8 @@ std::string SimulationLog::csv() const {
       }
     out += ',' + std::to_string(r.mode) + ',';
     put(out, r.energy);
+    out += ',';
+    put(out, r.potential);
     out += '\n';
   }
   return out;

@@ -197,7 +197,7 @@ TEST(ClosedLoop, LogCsvUsesTheModelsNames) {
   const std::string csv = log.csv();
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "t,theta1,theta1_dot,theta2,theta2_dot,theta1_hat,theta1_dot_hat,theta2_hat,"
-            "theta2_dot_hat,y_theta1,y_theta2,u,u_applied,mode,energy");
+            "theta2_dot_hat,y_theta1,y_theta2,u,u_applied,mode,energy,potential");
   EXPECT_EQ(log.size(), 5u);
   EXPECT_NEAR(log.rows()[0].energy, model.energy(kX0), 1e-15);
 }

@@ -33,6 +33,7 @@ LogRow row(double t, const VectorXd& x, const VectorXd& x_hat = VectorXd(), doub
   r.u_applied = VectorXd::Constant(1, std::clamp(u, -5.0, 5.0));
   r.mode = 1;
   r.energy = 0.5;
+  r.potential = 0.25;
   return r;
 }
 
@@ -49,9 +50,9 @@ TEST(SimulationLog, CsvHasTheNamedColumnsAndOneLinePerRow) {
   EXPECT_FALSE(std::getline(in, extra));
   EXPECT_EQ(header,
             "t,theta1,theta1_dot,theta2,theta2_dot,theta1_hat,theta1_dot_hat,theta2_hat,"
-            "theta2_dot_hat,y_theta1,y_theta2,u,u_applied,mode,energy");
-  EXPECT_EQ(first, "0,0.25,0.25,0.25,0.25,0.125,0.125,0.125,0.125,0.25,0.25,7,5,1,0.5");
-  EXPECT_EQ(second, "0.01,0.5,0.5,0.5,0.5,nan,nan,nan,nan,0.5,0.5,0,0,1,0.5");
+            "theta2_dot_hat,y_theta1,y_theta2,u,u_applied,mode,energy,potential");
+  EXPECT_EQ(first, "0,0.25,0.25,0.25,0.25,0.125,0.125,0.125,0.125,0.25,0.25,7,5,1,0.5,0.25");
+  EXPECT_EQ(second, "0.01,0.5,0.5,0.5,0.5,nan,nan,nan,nan,0.5,0.5,0,0,1,0.5,0.25");
 
   const std::string path = std::string(FURUTA_BINARY_DIR) + "/simulation_log_test.csv";
   log.write_csv(path);

@@ -44,6 +44,9 @@ struct ScenarioRun {
   long counts_per_rev = 0;
   SimulationLog log;
   SimulationSummary summary;
+  /// Numbers particular to the scenario's runs, e.g. the swing-up's catch_time (s), swings,
+  /// held (0/1).
+  std::map<std::string, double> figures;
 };
 
 struct ScenarioResult {

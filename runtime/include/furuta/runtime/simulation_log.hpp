@@ -7,7 +7,7 @@
 //
 // CSV columns: t, the state names (e.g. theta1, theta1_dot, theta2, theta2_dot), the same
 // with "_hat", "y_" + each measured joint's name, u and u_applied (u0, u1, …, u0_applied, …
-// for several inputs), mode, energy. Numbers with 12 significant digits, NaN as "nan".
+// for several inputs), mode, energy, potential. Numbers with 12 significant digits, NaN as "nan".
 #pragma once
 
 #include <Eigen/Dense>
@@ -22,7 +22,8 @@ struct LogRow {
   double t = 0.0;
   Eigen::VectorXd x, x_hat, y, u, u_applied;
   int mode = 0;
-  double energy = 0.0;
+  double energy = 0.0;     ///< E(x(k)) = T + U, J
+  double potential = 0.0;  ///< U(x(k)), J
 };
 
 class SimulationLog {
