@@ -19,5 +19,6 @@ sim single_free furuta_single free
 sim single_lqr_ekf furuta_single velocity-estimate
 sim single_sensor_noise furuta_single sensor-noise
 sim single_input_weight furuta_single input-weight
+sim single_swingup furuta_single swingup
 sim double_lqr_ekf_low_friction furuta_double double-lqr-ekf --set b2=0.001 --set b3=0.001
 echo "figures written to $out"

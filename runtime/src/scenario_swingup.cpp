@@ -2,6 +2,7 @@
 // the catch into LQR + EKF balance, held. Runs: the Åström–Furuta law with ideal sensors;
 // the same with 512-count encoders and noise (σ_v = 0.001 rad, σ_w = 0.01 N·m, or the
 // options'); the thesis's torque law with ideal sensors.
+#include <algorithm>
 #include <cmath>
 
 #include "furuta/runtime/supervisor.hpp"
@@ -15,11 +16,14 @@ void swing_up_figures(ScenarioRun& run) {
   const std::vector<LogRow>& rows = run.log.rows();
   double catch_time = NAN;
   int reversals = 0, released = 0;
+  double closest = M_PI;  // min |wrap θ2| before the catch
+
   bool caught = false;
   for (size_t k = 0; k < rows.size(); ++k) {
     const LogRow& r = rows[k];
     const bool balancing = r.mode == kModeCatch || r.mode == kModeBalance;
     if (!caught) {
+      closest = std::min(closest, std::fabs(wrap_angle(r.x[2])));
       if (balancing) {
         caught = true;
         catch_time = r.t;
@@ -30,12 +34,20 @@ void swing_up_figures(ScenarioRun& run) {
       ++released;
     }
   }
+  // Settled: from this sample on, the pendulum within 0.02 rad of upright (wrapped) and
+  // slower than 0.2 rad/s (the arm balances wherever it was caught).
+  auto inside = [](const Eigen::VectorXd& x) { return std::fabs(wrap_angle(x[2])) <= 0.02 && std::fabs(x[3]) <= 0.2; };
+  double settled = NAN;
+  if (inside(run.log.final_state()))
+    for (size_t k = rows.size(); k-- > 0 && inside(rows[k].x);) settled = rows[k].t;
+  run.summary.settling_time = settled;
   const double final_angle = std::fabs(wrap_angle(run.log.final_state()[2]));
   const bool held = caught && released == 0 && final_angle < 0.05 && run.summary.completed;
   run.figures["catch_time"] = catch_time;
   run.figures["swings"] = reversals;
   run.figures["releases"] = released;
   run.figures["held"] = held ? 1 : 0;
+  run.figures["closest_to_upright"] = closest;
   run.summary.stayed_up = held;
 }
 
@@ -65,8 +77,7 @@ ScenarioResult swing_up_scenario(const Setup& s) {
        s.options.counts_per_rev.value_or(512)},
       {"thesis law, ideal sensors", SwingUpConfig::thesis(s.torque_limit), 0, 0, 0},
   };
-  SummaryOptions summary = upright_summary(s);
-  summary.band[0] = summary.band[1] = 1e9;  // the arm balances wherever it was caught
+  const SummaryOptions summary = upright_summary(s);  // settling and "up" replaced below
   for (const Case& c : cases) {
     RunSpec run{c.label, &s.model, c.sv, c.sw, c.counts, x0, s.duration(10), summary, {},
                 [&s, &c, &lqr, x0](const Plant& plant) -> std::unique_ptr<Controller> {
@@ -92,8 +103,7 @@ ScenarioResult swing_up_scenario(const Setup& s) {
     return v;
   };
   p.panels.push_back({"Arm angle", "t [s]", "rad", "t", per_run(j[0])});
-  p.panels.push_back({"Pendulum angle (0 = upright)", "t [s]", "rad", "t",
-                      per_run("(atan2(sin(column('" + j[1] + "')),cos(column('" + j[1] + "'))))")});
+  p.panels.push_back({"Pendulum angle (upright at multiples of 2 pi)", "t [s]", "rad", "t", per_run(j[1])});
   PlotPanel energy{"Energy, ideal sensors (Astrom-Furuta)", "t [s]", "J", "t",
                    {{"energy", "total E", "lines", 0}, {"potential", "potential U", "lines", 0}}};
   p.panels.push_back(energy);
@@ -101,10 +111,13 @@ ScenarioResult swing_up_scenario(const Setup& s) {
   p.panels.push_back({"Mode (2 swing-up, 3 catch, 4 balance)", "t [s]", "", "t", per_run("mode")});
   p.panels.push_back({"Phase plane, " + j[1] + " (upright at a multiple of 2 pi)", j[1] + " [rad]",
                       j[1] + "_dot [rad/s]", j[1], {{j[1] + "_dot", r.runs[0].label, "lines", 0}}});
-  r.notes.push_back(
-      "the thesis's torque law on the total energy (k = 0.8 N m) lets the arm's kinetic energy count "
-      "towards E_d, so with the correct model the pendulum stops short of upright; the Astrom-Furuta law "
-      "pumps the pendulum's own energy through the arm's acceleration");
+  for (const ScenarioRun& run : r.runs)
+    if (std::isnan(run.figures.at("catch_time")))
+      r.notes.push_back(run.label + ": never caught; closest to upright " +
+                        std::to_string(run.figures.at("closest_to_upright")) +
+                        " rad. The thesis's torque law regulates the total energy, so the arm's kinetic "
+                        "energy counts towards E_d and the pendulum stops short; the Astrom-Furuta law "
+                        "pumps the pendulum's own energy through the arm's acceleration");
   return r;
 }
 
