@@ -1,0 +1,119 @@
+# The exported controller as Cortex-M4F firmware (firmware/, docs/firmware.md): the
+# controller of examples/furuta_single.yaml is generated into this build tree; the
+# firmware-in-the-loop (FIL) harness firmware/fil is built from the same source for the host
+# (here) and for the target (firmware/, cross-built by a test); the target image runs under
+# QEMU (mps2-an386) and its trajectory is compared with the host's.
+#
+# Tests (with arm-none-eabi-gcc and qemu-system-arm; otherwise only the host run):
+#   firmware_fil_host        host build of the FIL harness: swings up and ends balanced
+#   firmware_cross_build     configures and builds firmware/ with its toolchain file (the
+#                            build fails if heap or exception machinery is linked)
+#   firmware_symbols         that check again, as a test: controller library and images
+#   firmware_symbols_canary  the check on an object that calls malloc must report it
+#   firmware_qemu            the FIL image under QEMU: exit status 0 = ended balanced
+#   firmware_fil_compare     QEMU's trajectory against the host's, within 1e-5 absolute
+#   firmware_size            flash ≤ 16 KiB, RAM (static + measured stack of a step) ≤ 2 KiB
+set(fw_source "${PROJECT_SOURCE_DIR}/firmware")
+set(fil_duration 10)  # simulated seconds, the same on both sides
+
+furuta_add_model(firmware_fil_model SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_single.yaml
+                 NAME furuta_single CONTROLLER)
+set(fw_generated "${CMAKE_CURRENT_BINARY_DIR}/furuta_generated/firmware_fil_model")
+# The floating-point semantics of the target build: no contraction into fused multiply-add
+# (x86-64 has FMA with -march=native; the Cortex-M4F has VFMA), no errno from libm.
+set(fw_flags -ffp-contract=off -fno-math-errno -fno-exceptions -fno-rtti)
+target_compile_options(firmware_fil_model PRIVATE ${fw_flags} -Werror)
+
+add_executable(furuta_fil_host ${fw_source}/fil/fil.cpp ${fw_source}/fil/main.cpp
+                               ${fw_source}/fil/platform_host.cpp)
+target_link_libraries(furuta_fil_host PRIVATE firmware_fil_model)
+target_compile_options(furuta_fil_host PRIVATE ${FURUTA_WARNINGS} -Werror ${fw_flags})
+target_compile_definitions(furuta_fil_host PRIVATE FURUTA_FIL_DURATION=${fil_duration})
+
+add_executable(furuta_fil_compare fil_compare.cpp)
+target_compile_options(furuta_fil_compare PRIVATE ${FURUTA_WARNINGS} -Werror)
+
+# Instructions per controller step (scripts/controller_callgrind.sh).
+add_executable(furuta_controller_steps controller_steps.cpp)
+target_link_libraries(furuta_controller_steps PRIVATE firmware_fil_model)
+target_compile_options(furuta_controller_steps PRIVATE ${FURUTA_WARNINGS} -Werror ${fw_flags})
+
+set(out "${CMAKE_CURRENT_BINARY_DIR}/fil")
+set(script "${PROJECT_SOURCE_DIR}/scripts/firmware.sh")
+find_program(FURUTA_BASH bash)
+if(NOT FURUTA_BASH)
+  message(STATUS "Firmware tests skipped: bash not found")
+  return()
+endif()
+
+add_test(NAME firmware_fil_host
+         COMMAND ${FURUTA_BASH} ${script} host $<TARGET_FILE:furuta_fil_host> ${out}/host.txt)
+set_tests_properties(firmware_fil_host PROPERTIES FIXTURES_SETUP firmware_host_run TIMEOUT 60)
+
+find_program(FURUTA_ARM_GCC arm-none-eabi-gcc)
+find_program(FURUTA_ARM_GXX arm-none-eabi-g++)
+find_program(FURUTA_QEMU_ARM qemu-system-arm)
+if(NOT FURUTA_ARM_GCC OR NOT FURUTA_ARM_GXX OR NOT FURUTA_QEMU_ARM)
+  message(STATUS "Firmware tests (cross build, QEMU) skipped: arm-none-eabi-gcc/g++ or "
+                 "qemu-system-arm not found (Debian: gcc-arm-none-eabi libnewlib-arm-none-eabi "
+                 "libstdc++-arm-none-eabi-newlib qemu-system-arm)")
+  return()
+endif()
+
+# The C++ headers of the target's library (libstdc++-arm-none-eabi-newlib) and the board.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/arm_probe.cpp" "#include <cmath>\n#include <cstdint>\n")
+execute_process(COMMAND ${FURUTA_ARM_GXX} -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16
+                        -mfloat-abi=hard -std=c++17 -E -o arm_probe.i arm_probe.cpp
+                WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+                RESULT_VARIABLE arm_headers_rc OUTPUT_QUIET ERROR_QUIET)
+execute_process(COMMAND ${FURUTA_QEMU_ARM} -machine help
+                RESULT_VARIABLE qemu_rc OUTPUT_VARIABLE qemu_machines ERROR_QUIET)
+if(NOT arm_headers_rc EQUAL 0)
+  message(STATUS "Firmware tests (cross build, QEMU) skipped: ${FURUTA_ARM_GXX} cannot compile "
+                 "<cmath> for the Cortex-M4F (Debian: libnewlib-arm-none-eabi "
+                 "libstdc++-arm-none-eabi-newlib)")
+  return()
+endif()
+if(NOT qemu_rc EQUAL 0 OR NOT qemu_machines MATCHES "mps2-an386")
+  message(STATUS "Firmware tests (cross build, QEMU) skipped: ${FURUTA_QEMU_ARM} has no "
+                 "mps2-an386 machine (QEMU 6.0 or later)")
+  return()
+endif()
+
+set(arm "${CMAKE_CURRENT_BINARY_DIR}/arm")
+set(env "CMAKE=${CMAKE_COMMAND}" "QEMU=${FURUTA_QEMU_ARM}")
+
+add_test(NAME firmware_cross_build
+         COMMAND ${FURUTA_BASH} ${script} build ${fw_generated} ${arm}
+                 -DFURUTA_FIL_DURATION=${fil_duration})
+set_tests_properties(firmware_cross_build PROPERTIES
+  FIXTURES_SETUP firmware_arm ENVIRONMENT "${env}" TIMEOUT 600)
+
+add_test(NAME firmware_symbols COMMAND ${FURUTA_BASH} ${script} symbols ${arm})
+set_tests_properties(firmware_symbols PROPERTIES
+  FIXTURES_REQUIRED firmware_arm ENVIRONMENT "${env}" TIMEOUT 60)
+
+# The check must be able to fail: on an object that calls malloc and operator new it has to
+# name them (the pass condition is its error message, not a non-zero exit alone).
+add_test(NAME firmware_symbols_canary COMMAND ${FURUTA_BASH} ${script} canary ${arm})
+set_tests_properties(firmware_symbols_canary PROPERTIES
+  FIXTURES_REQUIRED firmware_arm ENVIRONMENT "${env}" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "Heap or exception machinery found:.*symbol malloc")
+
+add_test(NAME firmware_qemu
+         COMMAND ${FURUTA_BASH} ${script} qemu ${arm}/furuta_fil.elf ${out}/qemu.txt 120)
+set_tests_properties(firmware_qemu PROPERTIES
+  FIXTURES_REQUIRED firmware_arm FIXTURES_SETUP firmware_qemu_run ENVIRONMENT "${env}"
+  TIMEOUT 180)
+
+# Tolerance 1e-5 absolute on every column (docs/firmware.md): both runs are the same IEEE
+# binary32 arithmetic, so they are expected to agree bit for bit; the margin (some 20-40 ulp
+# of the angles) admits a libm that rounds sinf/cosf differently, not a different computation.
+add_test(NAME firmware_fil_compare
+         COMMAND furuta_fil_compare ${out}/host.txt ${out}/qemu.txt --tolerance 1e-5)
+set_tests_properties(firmware_fil_compare PROPERTIES
+  FIXTURES_REQUIRED "firmware_host_run;firmware_qemu_run" TIMEOUT 60)
+
+add_test(NAME firmware_size COMMAND ${FURUTA_BASH} ${script} size ${arm} ${out}/qemu.txt)
+set_tests_properties(firmware_size PROPERTIES
+  FIXTURES_REQUIRED "firmware_arm;firmware_qemu_run" ENVIRONMENT "${env}" TIMEOUT 60)
