@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, then derives the single rotary pendulum
-# from its spec, prints its equations, generates its C++ and proves it right.
+# from its spec, prints its equations, generates its C++ and proves it right; then LQR, the
+# swing-up on the simulated plant, and the exported controller run as firmware under QEMU.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
@@ -23,3 +24,13 @@ echo "== furuta lqr examples/furuta_single.yaml --q-diag 1,0,1,0"
 echo
 echo "== furuta simulate examples/furuta_single.yaml --scenario velocity-estimate"
 "$furuta" simulate "$spec" --scenario velocity-estimate --csv "$root/out/lqr_ekf.csv" --plot "$root/out/lqr_ekf.png"
+echo
+echo "== furuta simulate examples/furuta_single.yaml --scenario swingup"
+"$furuta" simulate "$spec" --scenario swingup --csv "$root/out/swingup.csv" --plot "$root/out/swingup.png"
+echo
+echo "== furuta generate examples/furuta_single.yaml --controller -o out/controller"
+"$furuta" generate "$spec" --controller -o "$root/out/controller"
+echo
+echo "== the controller as Cortex-M4F firmware, run under QEMU (scripts/firmware.sh all)"
+"$root/scripts/firmware.sh" all "$furuta"
+"$root/scripts/fil_plot.sh" "$root/build-arm/fil-qemu.txt" "$root/out/fil.png"
