@@ -29,7 +29,8 @@ endif()
 
 add_executable(furuta_benchmarks
   furuta_benchmarks.cpp bench_models.hpp bench_states.hpp
-  finite_difference.cpp finite_difference.hpp)
+  finite_difference.cpp finite_difference.hpp
+  runtime_benchmarks.cpp)
 target_link_libraries(furuta_benchmarks PRIVATE
   benchmark::benchmark furuta::runtime furuta::modeler
   furuta::furuta_single furuta::furuta_double furuta::furuta_triple
