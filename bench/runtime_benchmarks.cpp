@@ -140,8 +140,10 @@ const Design& design() {
   return d;
 }
 
-PlantConfig plant_config(const Design& d, std::uint64_t seed) {
+PlantConfig plant_config(const Design& d, std::uint64_t seed,
+                         PlantIntegrator integrator = PlantIntegrator::kCvode) {
   PlantConfig c;
+  c.integrator = integrator;
   c.sample_period = kSamplePeriod;
   c.sensor_sigma = d.run.sensor_sigma;
   c.actuator_sigma = d.run.actuator_sigma;
@@ -173,8 +175,9 @@ std::unique_ptr<Controller> make_controller(const DynamicsModel& model, const De
 }
 
 /// One run of the model's scenario with the given seed, as scenario::simulate runs it.
-SimulationLog simulate_once(const DynamicsModel& model, const Design& d, std::uint64_t seed) {
-  Plant plant(model, d.spec, plant_config(d, seed));
+SimulationLog simulate_once(const DynamicsModel& model, const Design& d, std::uint64_t seed,
+                            PlantIntegrator integrator = PlantIntegrator::kCvode) {
+  Plant plant(model, d.spec, plant_config(d, seed, integrator));
   std::unique_ptr<Controller> controller = make_controller(model, d, plant);
   return run_closed_loop(plant, *controller, d.run.x0, d.run.duration);
 }
@@ -535,6 +538,52 @@ void BM_run_10s(benchmark::State& st) {
   st.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 
+/// Largest difference, over the samples of a run, between one sample of a CVODE plant and
+/// one of an explicit Runge–Kutta plant from the run's state with its applied torque
+/// (noise-free; each sample from the same state, since the open loop about upright is
+/// unstable), relative to max(1, |x|).
+double integrator_difference(const DynamicsModel& model, const Design& d, const SimulationLog& log) {
+  PlantConfig c = plant_config(d, 1);
+  c.sensor_sigma = c.actuator_sigma = 0;
+  c.counts_per_rev = 0;
+  c.torque_limit = 0;
+  Plant a(model, d.spec, c);
+  c.integrator = PlantIntegrator::kExplicitRk;
+  Plant b(model, d.spec, c);
+  double worst = 0;
+  for (const LogRow& r : log.rows()) {
+    a.reset(r.x, r.t);
+    b.reset(r.x, r.t);
+    a.step(r.u_applied);
+    b.step(r.u_applied);
+    const VectorXd diff = a.state() - b.state();
+    for (Eigen::Index i = 0; i < diff.size(); ++i)
+      worst = std::max(worst, std::fabs(diff[i]) / std::max(1.0, std::fabs(a.state()[i])));
+  }
+  return worst;
+}
+
+/// run_10s with the plant integrated by ARKODE's explicit 5(4) pair instead of CVODE. The
+/// two integrators must agree along the run's torques to 1e-6.
+template <class M>
+void BM_run_10s_erk(benchmark::State& st) {
+  const DynamicsModel& model = shared_model<M>();
+  const Design& d = design<M>();
+  const double agreement = integrator_difference(model, d, simulate_once(model, d, 1));
+  if (!(agreement <= 1e-6))
+    return st.SkipWithError(("the explicit Runge-Kutta plant differs from the CVODE plant by " +
+                             std::to_string(agreement)).c_str());
+  double simulated = 0, worst = 0;
+  for (auto _ : st) {
+    const SimulationLog log = simulate_once(model, d, 1, PlantIntegrator::kExplicitRk);
+    simulated += simulated_seconds(log);
+    worst = std::max(worst, max_pendulum_angle(log));
+  }
+  if (!(worst <= 0.5)) return st.SkipWithError("the pendulum fell");
+  st.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  st.counters["max_state_diff_vs_cvode"] = agreement;
+}
+
 void run_scenario_benchmark(benchmark::State& st, const DynamicsModel& model, const Design& d) {
   ScenarioOptions o;
   o.dt = kSamplePeriod;
@@ -654,6 +703,9 @@ bool register_runtime_benchmarks() {
   benchmark::RegisterBenchmark("loop/single/closed_loop_sample", BM_closed_loop_sample<Single>)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("realtime/single/run_10s", BM_run_10s<Single>)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("realtime/single/run_10s_erk", BM_run_10s_erk<Single>)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   benchmark::RegisterBenchmark("realtime/single/scenario_sensor_noise", BM_scenario<Single>)

@@ -19,6 +19,7 @@ struct Options {
   double sensor_noise = -1, actuator_noise = -1;
   long counts = -1;
   std::string x0, csv, plot;
+  std::string integrator = "cvode";
   bool json = false;
 };
 
@@ -82,6 +83,7 @@ int run(const Options& o) {
   if (o.sensor_noise >= 0) so.sensor_noise = o.sensor_noise;
   if (o.actuator_noise >= 0) so.actuator_noise = o.actuator_noise;
   if (o.counts >= 0) so.counts_per_rev = o.counts;
+  so.integrator = o.integrator == "erk" ? PlantIntegrator::kExplicitRk : PlantIntegrator::kCvode;
   if (!o.x0.empty()) {
     const std::vector<double> v = parse_list(o.x0, "--x0", model.num_states());
     so.x0 = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
@@ -102,6 +104,7 @@ int run(const Options& o) {
   j["model"] = model.name();
   j["dt"] = o.dt;
   j["seed"] = o.seed;
+  j["integrator"] = o.integrator;
   j["runs"] = nlohmann::json::array();
   for (size_t i = 0; i < r.runs.size(); ++i) {
     nlohmann::json rj = run_json(r.runs[i], names);
@@ -163,6 +166,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--counts-per-rev", o->counts, "Encoder counts per revolution (0 = ideal)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--x0", o->x0, "Initial state x = [theta1, theta1_dot, theta2, ...]");
+  cmd->add_option("--integrator", o->integrator,
+                  "Plant integrator: cvode (SUNDIALS CVODE, BDF, default) or erk (ARKODE explicit "
+                  "Runge-Kutta 5(4), several times faster for these non-stiff models)")
+      ->check(CLI::IsMember({"cvode", "erk"}));
   cmd->add_option("--csv", o->csv, "Write the log as CSV (one file per run: FILE_<run>.csv)");
   cmd->add_option("--plot", o->plot, "Draw the figure, FILE.svg or FILE.png (gnuplot)");
   cmd->add_flag("--json", o->json, "Print the summary as JSON");

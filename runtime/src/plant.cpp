@@ -1,5 +1,7 @@
 #include "furuta/runtime/plant.hpp"
 
+#include <optional>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -55,7 +57,9 @@ struct Plant::Impl {
   Eigen::MatrixXd Hc;
   std::vector<double> edges;
 
-  CvodeIntegrator ode;
+  // The integrator of the samples: CVODE (default) or ARKODE's explicit Runge–Kutta.
+  std::optional<CvodeIntegrator> cvode;
+  std::optional<ErkIntegrator> erk;
 
   Impl(const DynamicsModel& m, const PlantSpec& spec, const PlantConfig& c)
       : model(m),
@@ -63,9 +67,12 @@ struct Plant::Impl {
         nq(m.num_joints()),
         nx(m.num_states()),
         nu(m.num_inputs()),
-        ny(0),
-        ode(m.num_states(), [this](double, const double* xs, double* xd) { rhs(xs, xd); },
-            [this](double, const double* xs, double* J) { jacobian(xs, J); }, c.cvode) {
+        ny(0) {
+    if (c.integrator == PlantIntegrator::kCvode)
+      cvode.emplace(m.num_states(), [this](double, const double* xs, double* xd) { rhs(xs, xd); },
+                    [this](double, const double* xs, double* J) { jacobian(xs, J); }, c.cvode);
+    else
+      erk.emplace(m.num_states(), [this](double, const double* xs, double* xd) { rhs(xs, xd); }, c.erk);
     if (!(cfg.sample_period > 0.0) || !std::isfinite(cfg.sample_period))
       fail("sample_period must be positive and finite, got " + std::to_string(cfg.sample_period));
     check_nonnegative(cfg.actuator_sigma, "actuator_sigma");
@@ -203,8 +210,13 @@ struct Plant::Impl {
     for (double tb : edges) {
       if (!(tb > ta)) continue;
       set_pulses(0.5 * (ta + tb));
-      ode.reset(ta, x.data());
-      ode.advance_to(tb, x.data());
+      if (cvode) {
+        cvode->reset(ta, x.data());
+        cvode->advance_to(tb, x.data());
+      } else {
+        erk->reset(ta, x.data());
+        erk->advance_to(tb, x.data());
+      }
       ta = tb;
     }
     pulse_active = false;

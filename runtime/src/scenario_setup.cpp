@@ -59,6 +59,7 @@ LqrResult design_lqr(const Setup& s, const Eigen::MatrixXd& Q, const Eigen::Matr
 
 ScenarioRun simulate(const Setup& s, const RunSpec& r) {
   PlantConfig config;
+  config.integrator = s.options.integrator;
   config.sample_period = s.options.dt;
   config.sensor_sigma = r.sensor_noise;
   config.actuator_sigma = r.actuator_noise;

@@ -11,7 +11,7 @@ file(GLOB FURUTA_RUNTIME_SOURCES_FOR_NOMALLOC CONFIGURE_DEPENDS
 furuta_add_gtest(estimator_nomalloc_test
   SOURCES estimator_nomalloc_test.cpp ${FURUTA_RUNTIME_SOURCES_FOR_NOMALLOC}
   LIBS Eigen3::Eigen furuta::furuta_single
-       SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+       SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 target_include_directories(estimator_nomalloc_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
 target_compile_definitions(estimator_nomalloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(estimator_nomalloc_test PRIVATE -UNDEBUG)

@@ -2,6 +2,7 @@
 furuta_add_gtest(rigid_body_closed_form_test SOURCES rigid_body_closed_form_test.cpp LIBS furuta::runtime)
 furuta_add_gtest(rigid_body_random_test SOURCES rigid_body_random_test.cpp LIBS furuta::runtime)
 furuta_add_gtest(integrator_test SOURCES integrator_test.cpp LIBS furuta::runtime)
+furuta_add_gtest(erk_integrator_test SOURCES erk_integrator_test.cpp LIBS furuta::runtime)
 
 # The allocation check compiles the rigid-body sources itself, with Eigen's run-time malloc
 # guard and with assertions on (the guard reports through eigen_assert, which NDEBUG removes).

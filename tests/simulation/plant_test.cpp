@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -76,6 +77,50 @@ TEST(Plant, SampledTrajectoryMatchesOneContinuousIntegration) {
   // over 3 s (measured 2.8e-8 in the states, 1e-9 J in the energy).
   EXPECT_LT(worst, 1e-7);
   EXPECT_LT(worst_energy, 1e-8);  // J
+}
+
+TEST(Plant, ExplicitRungeKuttaAgreesWithCvodeAndConservesEnergy) {
+  // The same frictionless free swing with the ARKODE explicit 5(4) plant at its default
+  // tolerances (rtol 1e-8), against one continuous CVODE integration at rtol 1e-12: the
+  // error stays that of the tolerance over 3 s of 300 restarts, and the energy is kept.
+  const Model model = frictionless();
+  PlantConfig cfg;
+  Plant bdf(model, spec(), cfg);
+  cfg.integrator = PlantIntegrator::kExplicitRk;
+  Plant erk(model, spec(), cfg);
+  const VectorXd x0 = vec({0, 0.5, 2.0, 0});
+  bdf.reset(x0);
+  erk.reset(x0);
+  const VectorXd u = VectorXd::Zero(1);
+  CvodeIntegrator ode(
+      4, [&](double, const double* x, double* xd) { model.dynamics(x, u.data(), xd); },
+      CvodeOptions{1e-12, 1e-14, CvodeMethod::BDF, 1000000, 0.0});
+  ode.reset(0.0, x0.data());
+  VectorXd x(4);
+  const double E0 = model.energy(x0);
+  double worst_erk = 0, worst_bdf = 0, worst_energy = 0;
+  for (int k = 1; k <= 300; ++k) {
+    bdf.step(u);
+    erk.step(u);
+    ode.advance_to(0.01 * k, x.data());
+    worst_erk = std::max(worst_erk, (erk.state() - x).cwiseAbs().maxCoeff());
+    worst_bdf = std::max(worst_bdf, (bdf.state() - x).cwiseAbs().maxCoeff());
+    worst_energy = std::max(worst_energy, std::abs(model.energy(erk.state()) - E0) / std::abs(E0));
+  }
+  EXPECT_NEAR(erk.time(), 3.0, 1e-12);
+  std::printf("max error over 3 s: explicit RK %.3g, CVODE BDF %.3g; energy drift %.3g\n", worst_erk,
+              worst_bdf, worst_energy);
+  EXPECT_LT(worst_erk, 1e-7);
+  EXPECT_LT(worst_energy, 1e-7);
+  // With a torque that changes every sample, the two plants still agree sample by sample.
+  bdf.reset(x0);
+  erk.reset(x0);
+  for (int k = 0; k < 100; ++k) {
+    const VectorXd v = vec({0.5 * std::sin(0.3 * k)});
+    bdf.step(v);
+    erk.step(v);
+  }
+  EXPECT_LT((bdf.state() - erk.state()).cwiseAbs().maxCoeff(), 1e-4);
 }
 
 // A swinging trajectory and its readings, for the quantisation tests.

@@ -9,8 +9,10 @@
 //   override (none if 0),
 // held constant (ZOH), plus the torque pulses active in the sample (external torques on a
 // joint, not limited by the motor, entering as q̈ += H(q)⁻¹ e_j τ_pulse). CVODE (BDF, the
-// model's analytic Jacobian, rtol 1e-8, atol 1e-10 by default) is restarted at t_k and at
-// every pulse edge inside the sample, since the right-hand side jumps there.
+// model's analytic Jacobian, rtol 1e-8, atol 1e-10 by default) — or, with
+// PlantIntegrator::kExplicitRk, ARKODE's explicit 5(4) pair at the same tolerances — is
+// restarted at t_k and at every pulse edge inside the sample, since the right-hand side
+// jumps there.
 //
 // Readings, per sensor j of the spec on joint q_j, with Δ = 2π/counts (counts from the spec,
 // or PlantConfig::counts_per_rev for every sensor; 0 = ideal, no quantisation) and
@@ -39,6 +41,7 @@
 #include <optional>
 #include <vector>
 
+#include "furuta/runtime/erk_integrator.hpp"
 #include "furuta/runtime/integrator.hpp"
 #include "furuta/runtime/model.hpp"
 #include "furuta/runtime/plant_spec.hpp"
@@ -56,10 +59,18 @@ struct TorquePulse {
 enum class EncoderNoise { NoiseThenCount, CountThenNoise };
 enum class EncoderRounding { Nearest, Floor };
 
+/// kCvode: SUNDIALS CVODE (BDF, Newton with the analytic Jacobian); kExplicitRk: SUNDIALS
+/// ARKODE's explicit Cash–Karp 5(4) pair (erk_integrator.hpp), several times faster per
+/// sample for these non-stiff models at the same tolerances.
+enum class PlantIntegrator { kCvode, kExplicitRk };
+
 struct PlantConfig {
   double sample_period = 0.01;  ///< T, s
-  /// Integrator settings: BDF, rtol 1e-8, atol 1e-10, 10⁵ steps per sample, no step limit.
+  PlantIntegrator integrator = PlantIntegrator::kCvode;
+  /// CVODE settings: BDF, rtol 1e-8, atol 1e-10, 10⁵ steps per sample, no step limit.
   CvodeOptions cvode{1e-8, 1e-10, CvodeMethod::BDF, 100000, 0.0};
+  /// ARKODE settings (kExplicitRk): rtol 1e-8, atol 1e-10.
+  ErkOptions erk{1e-8, 1e-10, 100000};
   double actuator_sigma = 0.0;  ///< σ_w, N·m, per input
   double sensor_sigma = 0.0;    ///< σ_v, rad, per sensor
   /// Overrides every sensor's counts per revolution; 0 = ideal sensors; unset = the spec's.

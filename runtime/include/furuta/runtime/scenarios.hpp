@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "furuta/runtime/model.hpp"
+#include "furuta/runtime/plant.hpp"
 #include "furuta/runtime/plant_spec.hpp"
 #include "furuta/runtime/plot.hpp"
 #include "furuta/runtime/simulation_log.hpp"
@@ -35,6 +36,8 @@ struct ScenarioOptions {
   std::optional<double> actuator_noise;  ///< σ_w, N·m (replaces a scenario's sweep)
   std::optional<long> counts_per_rev;    ///< encoder counts (replaces a sweep), 0 = ideal
   std::optional<Eigen::VectorXd> x0;     ///< initial state (nx)
+  /// The plant's integrator: CVODE (default) or ARKODE's explicit Runge–Kutta (faster).
+  PlantIntegrator integrator = PlantIntegrator::kCvode;
 };
 
 /// One simulation of a scenario.
