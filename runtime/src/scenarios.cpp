@@ -186,6 +186,10 @@ ScenarioResult sweep(const Setup& s, const std::string& title, const std::string
   ScenarioResult r;
   const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, false), input_weight(s.nu, 1));
   record_gain(r, lqr);
+  // An option for the swept setting replaces the sweep (one run with the given value).
+  if (what == "sensor" && s.options.sensor_noise) values = {*s.options.sensor_noise};
+  if (what == "actuator" && s.options.actuator_noise) values = {*s.options.actuator_noise};
+  if (what == "counts" && s.options.counts_per_rev) values = {static_cast<double>(*s.options.counts_per_rev)};
   for (double v : values) {
     double sv = s.options.sensor_noise.value_or(sv0), sw = s.options.actuator_noise.value_or(sw0);
     long counts = s.options.counts_per_rev.value_or(counts0);

@@ -39,7 +39,7 @@ TEST(Scenarios, CatalogueIsComplete) {
   for (const auto& s : scenario_catalogue()) names.push_back(s.name);
   for (const char* want : {"free", "linear-open-loop", "lqr-linear", "lqr-tracking", "lqr-estimator",
                            "lqr", "input-weight", "sensor-noise", "actuator-noise", "noise-combined",
-                           "quantization", "velocity-estimate", "double-lqr-ekf"})
+                           "quantization", "velocity-estimate", "double-lqr-ekf", "swingup"})
     EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
   EXPECT_THROW(run_scenario("nope", kSingle, plant_of("furuta_single")), std::invalid_argument);
   ScenarioOptions bad;
@@ -127,6 +127,12 @@ TEST(Scenarios, SensorNoiseDegradesTheEstimateInOrder) {
     EXPECT_GT(angle, prev_angle) << run.label;
     prev_est = est, prev_angle = angle;
   }
+  // --sensor-noise replaces the sweep: one run, with that value.
+  ScenarioOptions o;
+  o.sensor_noise = 0.05;
+  const ScenarioResult one = run_scenario("sensor-noise", kSingle, plant_of("furuta_single"), o);
+  ASSERT_EQ(one.runs.size(), 1u);
+  EXPECT_EQ(one.runs[0].sensor_noise, 0.05);
 }
 
 TEST(Scenarios, ActuatorDisturbanceIsHeldUntilItIsTooLarge) {
