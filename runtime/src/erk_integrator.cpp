@@ -11,6 +11,8 @@
 #include <string>
 #include <utility>
 
+#include "sundials_detail.hpp"
+
 namespace furuta {
 
 struct ErkIntegrator::Impl {
@@ -32,18 +34,7 @@ struct ErkIntegrator::Impl {
   }
 
   void check(int flag, const char* fn) {
-    if (error) {
-      std::exception_ptr e = std::exchange(error, nullptr);
-      std::rethrow_exception(e);
-    }
-    if (flag >= 0) return;
-    std::string what = std::string("ErkIntegrator: ") + fn + " failed with flag " + std::to_string(flag);
-    if (char* name = ERKStepGetReturnFlagName(flag)) {
-      what += std::string(" (") + name + ")";
-      std::free(name);
-    }
-    if (!message.empty()) what += ": " + std::exchange(message, std::string());
-    throw std::runtime_error(what);
+    detail::check_flag(flag, "ErkIntegrator", fn, ERKStepGetReturnFlagName, error, message);
   }
 
   Stats current() const {
@@ -55,20 +46,11 @@ struct ErkIntegrator::Impl {
 
   static int rhs_cb(realtype t, N_Vector y, N_Vector ydot, void* data) {
     auto* self = static_cast<Impl*>(data);
-    try {
-      self->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-    } catch (...) {
-      self->error = std::current_exception();
-      return -1;
-    }
-    for (int i = 0; i < self->n; ++i)
-      if (!std::isfinite(N_VGetArrayPointer(ydot)[i])) return 1;
-    return 0;
+    return detail::call_rhs(self->rhs, self->error, self->n, t, y, ydot);
   }
 
   static void err_cb(int, const char* module, const char* function, char* msg, void* data) {
-    auto* self = static_cast<Impl*>(data);
-    self->message = std::string(module ? module : "") + "::" + (function ? function : "") + ": " + (msg ? msg : "");
+    static_cast<Impl*>(data)->message = detail::error_text(module, function, msg);
   }
 
   void configure(const Options& o) {

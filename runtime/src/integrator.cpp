@@ -13,6 +13,8 @@
 #include <string>
 #include <utility>
 
+#include "sundials_detail.hpp"
+
 namespace furuta {
 
 struct CvodeIntegrator::Impl {
@@ -39,19 +41,7 @@ struct CvodeIntegrator::Impl {
 
   // Throws for a negative CVODE flag (or a rethrown callback exception).
   void check(int flag, const char* fn) {
-    if (error) {
-      std::exception_ptr e = std::exchange(error, nullptr);
-      std::rethrow_exception(e);
-    }
-    if (flag >= 0) return;
-    std::string what = std::string("CvodeIntegrator: ") + fn + " failed with flag " +
-                       std::to_string(flag);
-    if (char* name = CVodeGetReturnFlagName(flag)) {
-      what += std::string(" (") + name + ")";
-      std::free(name);
-    }
-    if (!message.empty()) what += ": " + std::exchange(message, std::string());
-    throw std::runtime_error(what);
+    detail::check_flag(flag, "CvodeIntegrator", fn, CVodeGetReturnFlagName, error, message);
   }
 
   Stats current() const {
@@ -65,15 +55,7 @@ struct CvodeIntegrator::Impl {
 
   static int rhs_cb(realtype t, N_Vector y, N_Vector ydot, void* data) {
     auto* self = static_cast<Impl*>(data);
-    try {
-      self->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-    } catch (...) {
-      self->error = std::current_exception();
-      return -1;  // unrecoverable
-    }
-    for (int i = 0; i < self->n; ++i)  // a non-finite derivative: let CVODE retry smaller
-      if (!std::isfinite(N_VGetArrayPointer(ydot)[i])) return 1;
-    return 0;
+    return detail::call_rhs(self->rhs, self->error, self->n, t, y, ydot);
   }
 
   static int jac_cb(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* data,
@@ -90,9 +72,7 @@ struct CvodeIntegrator::Impl {
 
   static void err_cb(int /*code*/, const char* module, const char* function, char* msg,
                      void* data) {
-    auto* self = static_cast<Impl*>(data);
-    self->message = std::string(module ? module : "") + "::" + (function ? function : "") +
-                    ": " + (msg ? msg : "");
+    static_cast<Impl*>(data)->message = detail::error_text(module, function, msg);
   }
 };
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "furuta/runtime/ekf.hpp"
+#include "furuta/runtime/thesis_defaults.hpp"
 
 namespace furuta::scenario {
 
@@ -30,20 +31,7 @@ Eigen::VectorXd Setup::x0(const Eigen::VectorXd& fallback) const {
   return options.x0 ? *options.x0 : fallback;
 }
 
-Eigen::MatrixXd thesis_Q(int nq, bool linear) {
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(2 * nq);
-  if (nq == 2) {
-    w << 1, 0, 1, 0;
-  } else if (nq == 3) {
-    if (linear)
-      w << 200, 0, 500, 0, 500, 0;
-    else
-      w << 500, 0, 1000, 0, 1000, 0;
-  } else {
-    for (int k = 0; k < nq; ++k) w[2 * k] = 1;
-  }
-  return w.asDiagonal();
-}
+Eigen::MatrixXd thesis_Q(int nq, bool linear) { return thesis_state_weights(nq, linear); }
 
 Eigen::MatrixXd input_weight(int nu, double r) { return Eigen::MatrixXd::Identity(nu, nu) * r; }
 
