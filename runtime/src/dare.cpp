@@ -81,7 +81,12 @@ double dare_residual(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, co
 
 RiccatiSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q,
                            const MatrixXd& R, const RiccatiOptions& options) {
-  riccati_detail::check_arguments("solve_dare", riccati_detail::Time::Discrete, A, B, Q, R);
+  // Stabilisability is checked only when the solution fails (a stabilising X proves it).
+  riccati_detail::check_arguments("solve_dare", riccati_detail::Time::Discrete, A, B, Q, R, false);
+  auto fail = [&](const std::string& what) {
+    riccati_detail::check_stabilisable("solve_dare", riccati_detail::Time::Discrete, A, B);
+    throw std::runtime_error(what);
+  };
   const Eigen::Index n = A.rows();
   const MatrixXd Qs = symmetric_part(Q), Rs = symmetric_part(R);
   const MatrixXd I = MatrixXd::Identity(n, n);
@@ -98,39 +103,51 @@ RiccatiSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
   RiccatiSolution sol;
   bool converged = false;
   double change = 0.0;
+  // Workspace, allocated once: the iteration runs on it without further allocation.
+  MatrixXd W(n, n), WinvA(n, n), WinvG(n, n), T(n, n), dH(n, n);
+  Eigen::PartialPivLU<MatrixXd> lu(n);
+  auto symmetrize = [n](MatrixXd& M) {  // M ← (M + Mᵀ)/2 in place
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index i = j + 1; i < n; ++i) M(i, j) = M(j, i) = 0.5 * (M(i, j) + M(j, i));
+  };
   for (int k = 1; k <= options.max_iterations && !converged; ++k) {
     // W_k = I + G_k H_k (nonsingular: G_k, H_k ⪰ 0).
-    const Eigen::PartialPivLU<MatrixXd> W(I + G_k * H_k);
-    const MatrixXd WinvA = W.solve(A_k), WinvG = W.solve(G_k);
+    W.noalias() = G_k * H_k;
+    W += I;
+    lu.compute(W);
+    WinvA = lu.solve(A_k);
+    WinvG = lu.solve(G_k);
     // H_{k+1} = H_k + A_kᵀ H_k W_k⁻¹ A_k.
-    const MatrixXd dH = symmetric_part(A_k.transpose() * H_k * WinvA);
+    T.noalias() = H_k * WinvA;
+    dH.noalias() = A_k.transpose() * T;
+    symmetrize(dH);
     H_k += dH;
     // G_{k+1} = G_k + A_k W_k⁻¹ G_k A_kᵀ.
-    G_k = symmetric_part(G_k + A_k * WinvG * A_k.transpose());
+    T.noalias() = WinvG * A_k.transpose();
+    G_k.noalias() += A_k * T;
+    symmetrize(G_k);
     // A_{k+1} = A_k W_k⁻¹ A_k.
-    A_k = A_k * WinvA;
+    T.noalias() = A_k * WinvA;
+    A_k.swap(T);
     sol.iterations = k;
     if (!H_k.allFinite() || !G_k.allFinite() || !A_k.allFinite())
-      throw std::runtime_error("solve_dare: the doubling iteration overflowed at step " +
-                               std::to_string(k));
+      fail("solve_dare: the doubling iteration overflowed at step " + std::to_string(k));
     // Converged when ‖H_{k+1} − H_k‖₁ ≤ tol ‖H_{k+1}‖₁ (the increment itself → 0).
     const double h = H_k.cwiseAbs().colwise().sum().maxCoeff();
     change = h > 0.0 ? dH.cwiseAbs().colwise().sum().maxCoeff() / h : 0.0;
     converged = change <= options.tolerance;
   }
   if (!converged)
-    throw std::runtime_error("solve_dare: the doubling iteration did not converge in " +
-                             std::to_string(options.max_iterations) +
-                             " steps (last relative change " + num(change) + ")");
+    fail("solve_dare: the doubling iteration did not converge in " +
+         std::to_string(options.max_iterations) + " steps (last relative change " + num(change) + ")");
 
   // X = D⁻¹ X̃ D⁻¹.
   sol.X = symmetric_part(dinv.asDiagonal() * H_k * dinv.asDiagonal());
   Residual res = dare_terms(A, B, Qs, Rs, sol.X);
   double rho = spectral_radius(A - B * res.K);
   if (!(rho < 1.0))
-    throw std::runtime_error(
-        "solve_dare: no stabilising solution: the closed loop A − BK has spectral radius " +
-        num(rho) + " ≥ 1 (is a mode on the unit circle unobservable from Q?)");
+    fail("solve_dare: no stabilising solution: the closed loop A − BK has spectral radius " +
+         num(rho) + " ≥ 1 (is a mode on the unit circle unobservable from Q?)");
 
   // Newton (Hewer) refinement: with A_c = A − BK(X), the step Δ solves
   // Δ − A_cᵀ Δ A_c = Res(X), and X ← X + Δ; a step is kept only if it lowers the residual.
@@ -150,9 +167,8 @@ RiccatiSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
   // The result must be a stabilising, positive semi-definite solution.
   rho = spectral_radius(A - B * res.K);
   if (!(rho < 1.0))
-    throw std::runtime_error("solve_dare: the refined solution is not stabilising (spectral "
-                             "radius of A − BK = " +
-                             num(rho) + ")");
+    fail("solve_dare: the refined solution is not stabilising (spectral radius of A − BK = " +
+         num(rho) + ")");
   const double x_min = riccati_detail::min_eigenvalue(sol.X);
   const double x_norm = sol.X.norm();
   if (x_min < -1e-9 * x_norm)

@@ -52,7 +52,7 @@ double min_eigenvalue(const MatrixXd& M) {
 }
 
 void check_arguments(const char* who, Time time, const MatrixXd& A, const MatrixXd& B,
-                     const MatrixXd& Q, const MatrixXd& R) {
+                     const MatrixXd& Q, const MatrixXd& R, bool stabilisability) {
   using control_detail::require_finite;
   using control_detail::require_size;
   control_detail::require_square(who, "A", A);
@@ -88,6 +88,10 @@ void check_arguments(const char* who, Time time, const MatrixXd& A, const Matrix
                                 "eigenvalue is " +
                                 num(q(0)) + " (largest " + num(q(n - 1)) + ")");
 
+  if (stabilisability) check_stabilisable(who, time, A, B);
+}
+
+void check_stabilisable(const char* who, Time time, const MatrixXd& A, const MatrixXd& B) {
   // Stabilisable: the PBH test passes for every mode that is not asymptotically stable.
   for (const PbhMode& mode : pbh_controllability(A, B)) {
     const std::complex<double> l = mode.eigenvalue;

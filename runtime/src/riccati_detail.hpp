@@ -14,11 +14,17 @@ enum class Time { Discrete, Continuous };
 ///  - sizes A n×n (n ≥ 1), B n×m (m ≥ 1), Q n×n, R m×m, all entries finite;
 ///  - R symmetric (‖R − Rᵀ‖_F ≤ 1e-10 ‖R‖_F) positive definite (λ_min(R) > m ε λ_max(R));
 ///  - Q symmetric, positive semi-definite (λ_min(Q) ≥ −1e-12 ‖Q‖₂);
-///  - (A, B) stabilisable: every eigenvalue with |λ| ≥ 1 − 1e-10 (Discrete) or
-///    Re λ ≥ −1e-10 max(1, |λ|) (Continuous) passes the PBH test (kPbhTolerance).
+///  - with `stabilisability`, (A, B) stabilisable (check_stabilisable).
 void check_arguments(const char* who, Time time, const Eigen::MatrixXd& A,
                      const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                     const Eigen::MatrixXd& R);
+                     const Eigen::MatrixXd& R, bool stabilisability = true);
+
+/// Throws std::invalid_argument unless (A, B) is stabilisable: every eigenvalue with
+/// |λ| ≥ 1 − 1e-10 (Discrete) or Re λ ≥ −1e-10 max(1, |λ|) (Continuous) passes the PBH test
+/// (kPbhTolerance). A solver that found a stabilising solution has shown it; one that failed
+/// calls this first, so that an unstabilisable pair gets this error rather than the failure.
+void check_stabilisable(const char* who, Time time, const Eigen::MatrixXd& A,
+                        const Eigen::MatrixXd& B);
 
 /// (M + Mᵀ)/2.
 Eigen::MatrixXd symmetric_part(const Eigen::MatrixXd& M);
