@@ -36,6 +36,22 @@ TEST(Simulate, WritesSummaryCsvAndPlot) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Simulate, SwingUpSummaryGivesCatchTimeSwingsTorqueAndOutcome) {
+  const CliRun r = furuta("simulate '" + example("furuta_single") + "' --scenario swingup --json --integrator erk");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["integrator"], "erk");
+  for (const char* key : {"catch_time", "swings", "max_abs_u", "stayed_up"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_LT(j["catch_time"].get<double>(), 10.0);
+  EXPECT_GE(j["swings"].get<double>(), 1.0);
+  EXPECT_TRUE(j["stayed_up"].get<bool>());
+  ASSERT_EQ(j["runs"].size(), 3u);
+  EXPECT_TRUE(j["runs"][2]["catch_time"].is_null());  // the thesis's law on the correct model
+  EXPECT_FALSE(j["notes"].empty());
+  // A plant integrator that does not exist is a usage error.
+  EXPECT_EQ(furuta("simulate '" + example("furuta_single") + "' --scenario swingup --integrator rk4").exit_code, 2);
+}
+
 TEST(Simulate, SeededRunsAreReproducible) {
   const auto dir = fresh_dir("simulate_seed");
   auto run = [&](const std::string& name, int seed) {
