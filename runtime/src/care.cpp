@@ -62,12 +62,7 @@ double max_real_part(const MatrixXd& M) {
 
 double care_residual(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
                      const MatrixXd& X) {
-  control_detail::require_square("care_residual", "A", A);
-  const Eigen::Index n = A.rows();
-  control_detail::require_size("care_residual", "B", B, n, B.cols());
-  control_detail::require_size("care_residual", "Q", Q, n, n);
-  control_detail::require_size("care_residual", "R", R, B.cols(), B.cols());
-  control_detail::require_size("care_residual", "X", X, n, n);
+  riccati_detail::check_residual_arguments("care_residual", A, B, Q, R, X);
   if (Eigen::LLT<MatrixXd>(symmetric_part(R)).info() != Eigen::Success)
     throw std::invalid_argument("care_residual: R must be symmetric positive definite");
   return care_terms(A, B, Q, R, X).relative;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "control_detail.hpp"
+#include "furuta/runtime/estimators.hpp"
 #include "riccati_detail.hpp"
 
 namespace furuta {
@@ -70,12 +71,7 @@ double spectral_radius(const MatrixXd& M) {
 
 double dare_residual(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
                      const MatrixXd& X) {
-  control_detail::require_square("dare_residual", "A", A);
-  const Eigen::Index n = A.rows();
-  control_detail::require_size("dare_residual", "B", B, n, B.cols());
-  control_detail::require_size("dare_residual", "Q", Q, n, n);
-  control_detail::require_size("dare_residual", "R", R, B.cols(), B.cols());
-  control_detail::require_size("dare_residual", "X", X, n, n);
+  riccati_detail::check_residual_arguments("dare_residual", A, B, Q, R, X);
   return dare_terms(A, B, Q, R, X).relative;
 }
 
@@ -106,10 +102,6 @@ RiccatiSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
   // Workspace, allocated once: the iteration runs on it without further allocation.
   MatrixXd W(n, n), WinvA(n, n), WinvG(n, n), T(n, n), dH(n, n);
   Eigen::PartialPivLU<MatrixXd> lu(n);
-  auto symmetrize = [n](MatrixXd& M) {  // M ← (M + Mᵀ)/2 in place
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index i = j + 1; i < n; ++i) M(i, j) = M(j, i) = 0.5 * (M(i, j) + M(j, i));
-  };
   for (int k = 1; k <= options.max_iterations && !converged; ++k) {
     // W_k = I + G_k H_k (nonsingular: G_k, H_k ⪰ 0).
     W.noalias() = G_k * H_k;
@@ -120,12 +112,12 @@ RiccatiSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
     // H_{k+1} = H_k + A_kᵀ H_k W_k⁻¹ A_k.
     T.noalias() = H_k * WinvA;
     dH.noalias() = A_k.transpose() * T;
-    symmetrize(dH);
+    detail::symmetrize(dH);
     H_k += dH;
     // G_{k+1} = G_k + A_k W_k⁻¹ G_k A_kᵀ.
     T.noalias() = WinvG * A_k.transpose();
     G_k.noalias() += A_k * T;
-    symmetrize(G_k);
+    detail::symmetrize(G_k);
     // A_{k+1} = A_k W_k⁻¹ A_k.
     T.noalias() = A_k * WinvA;
     A_k.swap(T);

@@ -66,15 +66,7 @@ ExtendedKalmanFilter::ExtendedKalmanFilter(const DynamicsModel& model, const Eig
 }
 
 void ExtendedKalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0) {
-  constexpr const char* kReset = "ExtendedKalmanFilter::reset";
-  detail::check_size(x0, num_states(), kReset, "x0");
-  detail::check_size(P0, num_states(), num_states(), kReset, "P0");
-  detail::check_covariance(P0, false, kReset, "P0");
-  x_bar_ = x0;
-  x_hat_ = x0;
-  P_bar_ = P0;
-  detail::symmetrize(P_bar_);
-  P_hat_ = P_bar_;
+  detail::start_filter(x0, P0, num_states(), "ExtendedKalmanFilter::reset", x_bar_, x_hat_, P_bar_, P_hat_);
   restart();
 }
 

@@ -25,7 +25,6 @@ struct ErkIntegrator::Impl {
   Stats base;                // counters of the segments before the last reset
   std::exception_ptr error;  // exception thrown by the user callback
   std::string message;       // last ARKODE error message
-  bool stepped = false;      // a step was taken since construction (its size can be reused)
 
   ~Impl() {
     if (mem) ERKStepFree(&mem);
@@ -60,7 +59,6 @@ struct ErkIntegrator::Impl {
     check(ERKStepSetMaxNumSteps(mem, o.max_num_steps), "ERKStepSetMaxNumSteps");
     check(ERKStepSetTableNum(mem, ARKODE_CASH_KARP_6_4_5), "ERKStepSetTableNum");
   }
-  Options options;
 };
 
 ErkIntegrator::ErkIntegrator(int n, Rhs rhs, const Options& options) : impl_(std::make_unique<Impl>()) {
@@ -71,7 +69,6 @@ ErkIntegrator::ErkIntegrator(int n, Rhs rhs, const Options& options) : impl_(std
   Impl& m = *impl_;
   m.n = n;
   m.rhs = std::move(rhs);
-  m.options = options;
   m.check(SUNContext_Create(nullptr, &m.ctx), "SUNContext_Create");
   m.y = N_VNew_Serial(static_cast<sunindextype>(n), m.ctx);
   if (!m.y) throw std::runtime_error("ErkIntegrator: N_VNew_Serial failed");

@@ -106,5 +106,18 @@ void symmetrize(Eigen::MatrixXd& M) {
     for (Eigen::Index i = j + 1; i < M.rows(); ++i) M(i, j) = M(j, i) = 0.5 * (M(i, j) + M(j, i));
 }
 
+void start_filter(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0, Eigen::Index nx,
+                  const char* where, Eigen::VectorXd& x_bar, Eigen::VectorXd& x_hat,
+                  Eigen::MatrixXd& P_bar, Eigen::MatrixXd& P_hat) {
+  check_size(x0, nx, where, "x0");
+  check_size(P0, nx, nx, where, "P0");
+  check_covariance(P0, false, where, "P0");
+  x_bar = x0;
+  x_hat = x0;
+  P_bar = P0;
+  symmetrize(P_bar);
+  P_hat = P_bar;
+}
+
 }  // namespace detail
 }  // namespace furuta

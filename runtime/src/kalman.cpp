@@ -120,15 +120,7 @@ KalmanFilter::KalmanFilter(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Ga
 }
 
 void KalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0) {
-  constexpr const char* kWhere = "KalmanFilter::reset";
-  detail::check_size(x0, num_states(), kWhere, "x0");
-  detail::check_size(P0, num_states(), num_states(), kWhere, "P0");
-  detail::check_covariance(P0, false, kWhere, "P0");
-  x_bar_ = x0;
-  x_hat_ = x0;
-  P_bar_ = P0;
-  detail::symmetrize(P_bar_);
-  P_hat_ = P_bar_;
+  detail::start_filter(x0, P0, num_states(), "KalmanFilter::reset", x_bar_, x_hat_, P_bar_, P_hat_);
   restart();
 }
 

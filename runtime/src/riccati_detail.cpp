@@ -108,6 +108,16 @@ void check_stabilisable(const char* who, Time time, const MatrixXd& A, const Mat
   }
 }
 
+void check_residual_arguments(const char* who, const MatrixXd& A, const MatrixXd& B,
+                              const MatrixXd& Q, const MatrixXd& R, const MatrixXd& X) {
+  control_detail::require_square(who, "A", A);
+  const Eigen::Index n = A.rows();
+  control_detail::require_size(who, "B", B, n, B.cols());
+  control_detail::require_size(who, "Q", Q, n, n);
+  control_detail::require_size(who, "R", R, B.cols(), B.cols());
+  control_detail::require_size(who, "X", X, n, n);
+}
+
 MatrixXd gain_matrix(const MatrixXd& B, const MatrixXd& R) {
   // G = B R⁻¹ Bᵀ through the Cholesky factor R = L Lᵀ: G = (L⁻¹Bᵀ)ᵀ (L⁻¹Bᵀ).
   const Eigen::LLT<MatrixXd> llt(symmetric_part(R));

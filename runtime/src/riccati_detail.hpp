@@ -26,6 +26,12 @@ void check_arguments(const char* who, Time time, const Eigen::MatrixXd& A,
 void check_stabilisable(const char* who, Time time, const Eigen::MatrixXd& A,
                         const Eigen::MatrixXd& B);
 
+/// The sizes of a residual evaluation's data: A n×n, B n×m, Q n×n, R m×m, X n×n; throws
+/// std::invalid_argument prefixed with `who` otherwise.
+void check_residual_arguments(const char* who, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                              const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
+                              const Eigen::MatrixXd& X);
+
 /// (M + Mᵀ)/2.
 Eigen::MatrixXd symmetric_part(const Eigen::MatrixXd& M);
 

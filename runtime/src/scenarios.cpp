@@ -164,11 +164,10 @@ ScenarioResult lqr_nonlinear(const Setup& s) {
   return r;
 }
 
-// Q2 = 1 against Q2 = 200 (thesis figs. 17–18, 28–29): less torque, slower; ideal sensors.
-ScenarioResult input_weight_study(const Setup& s) {
+// Runs with Q2 = 1 and Q2 = 200 (thesis figs. 17–18, 28–31): less torque, slower.
+ScenarioResult input_weight_runs(const Setup& s, double sv, double sw, long counts,
+                                 const std::string& title, bool estimates) {
   ScenarioResult r;
-  const long counts = s.options.counts_per_rev.value_or(0);
-  const double sv = s.options.sensor_noise.value_or(0), sw = s.options.actuator_noise.value_or(0);
   for (double q2 : {1.0, 200.0}) {
     const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, false), input_weight(s.nu, q2));
     r.figures["K_norm_Q2_" + fmt(q2)] = lqr.K.norm();
@@ -176,8 +175,14 @@ ScenarioResult input_weight_study(const Setup& s) {
                 s.duration(15), upright_summary(s), {}, lqr_ekf(s, lqr.K, sv, sw)};
     r.runs.push_back(simulate(s, run));
   }
-  r.plot = response_plot(s, "Input weight Q2 = 1 against 200", r.runs, false);
+  r.plot = response_plot(s, title, r.runs, estimates);
   return r;
+}
+
+// Q2 = 1 against Q2 = 200, ideal sensors unless the options say otherwise.
+ScenarioResult input_weight_study(const Setup& s) {
+  return input_weight_runs(s, s.options.sensor_noise.value_or(0), s.options.actuator_noise.value_or(0),
+                           s.options.counts_per_rev.value_or(0), "Input weight Q2 = 1 against 200", false);
 }
 
 // A sweep of one noise setting with the others at the given or thesis values.
@@ -223,18 +228,9 @@ ScenarioResult velocity_estimate(const Setup& s) {
 // The nonlinear double with LQR + EKF: σ_v = 0.001 rad, σ_w = 0.0001 N m, 1024 counts,
 // Q2 = 1 and 200 (thesis §2.3, figs. 28–31).
 ScenarioResult double_lqr_ekf(const Setup& s) {
-  ScenarioResult r;
-  const double sv = s.options.sensor_noise.value_or(0.001), sw = s.options.actuator_noise.value_or(0.0001);
-  const long counts = s.options.counts_per_rev.value_or(1024);
-  for (double q2 : {1.0, 200.0}) {
-    const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, false), input_weight(s.nu, q2));
-    r.figures["K_norm_Q2_" + fmt(q2)] = lqr.K.norm();
-    RunSpec run{"Q2 = " + fmt(q2), &s.model, sv, sw, counts, s.x0(linear_region_state(s.nq)),
-                s.duration(15), upright_summary(s), {}, lqr_ekf(s, lqr.K, sv, sw)};
-    r.runs.push_back(simulate(s, run));
-  }
-  r.plot = response_plot(s, "Nonlinear " + s.model.name() + ", LQR + EKF, real sensors", r.runs, true);
-  return r;
+  return input_weight_runs(s, s.options.sensor_noise.value_or(0.001), s.options.actuator_noise.value_or(0.0001),
+                           s.options.counts_per_rev.value_or(1024),
+                           "Nonlinear " + s.model.name() + ", LQR + EKF, real sensors", true);
 }
 
 struct Entry {

@@ -86,6 +86,11 @@ void check_covariance(const Eigen::MatrixXd& M, bool definite, const char* where
                       const char* what);
 // M ← (M + Mᵀ)/2 in place, without a temporary.
 void symmetrize(Eigen::MatrixXd& M);
+// A Kalman filter's reset: checks x0 (nx) and the covariance P0 (nx×nx, semidefinite), then
+// x̄ = x̂ = x0 and P̄ = P̂ = (P0 + P0ᵀ)/2.
+void start_filter(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0, Eigen::Index nx,
+                  const char* where, Eigen::VectorXd& x_bar, Eigen::VectorXd& x_hat,
+                  Eigen::MatrixXd& P_bar, Eigen::MatrixXd& P_hat);
 }  // namespace detail
 
 }  // namespace furuta
