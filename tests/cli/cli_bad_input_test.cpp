@@ -75,6 +75,34 @@ TEST(BadInput, UnknownOverrideIsRejected) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(BadInput, BadControllerConfigNamesItsPlaceAndWritesNothing) {
+  const auto dir = fresh_dir("controller_config");
+  const auto config = dir / "ctl.yaml";
+  std::ofstream(config) << "scalar: float\nswing_up: {law: bang}\n";
+  const auto out = dir / "out";
+  std::filesystem::create_directories(out);
+  std::ofstream(out / "furuta_single_controller.hpp") << "// earlier controller\n";
+  const auto before = snapshot(out);
+  const CliRun r = furuta("generate '" + example("furuta_single") + "' --controller '" + config.string() +
+                          "' -o '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("ctl.yaml:2:17: error: swing_up.law: expected thesis or astrom"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(snapshot(out), before) << "output directory changed";
+  // A controller config that does not fit the model (weights for 3 states, the model has 4).
+  std::ofstream(config) << "lqr: {q_diag: [1, 0, 1]}\n";
+  const CliRun q = furuta("generate '" + example("furuta_single") + "' --controller '" + config.string() +
+                          "' -o '" + out.string() + "'");
+  EXPECT_EQ(q.exit_code, 2) << q.err;
+  EXPECT_NE(q.err.find("lqr.q_diag: expected 4 weights (one per state), found 3"), std::string::npos) << q.err;
+  EXPECT_EQ(snapshot(out), before) << "output directory changed";
+  // An unknown plant integrator.
+  const CliRun i = furuta("simulate '" + example("furuta_single") + "' --scenario swingup --integrator rk4");
+  EXPECT_EQ(i.exit_code, 2);
+  EXPECT_NE(i.err.find("--integrator"), std::string::npos) << i.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(BadInput, MissingFileAndBadValues) {
   const CliRun missing = furuta("inspect /nonexistent/spec.yaml");
   EXPECT_EQ(missing.exit_code, 2);

@@ -13,6 +13,7 @@
 #include "furuta/runtime/generated_model.hpp"
 #include "furuta/runtime/scenarios.hpp"
 #include "furuta/runtime/supervisor.hpp"
+#include "furuta_double.hpp"
 #include "furuta_single.hpp"
 
 namespace furuta {
@@ -92,7 +93,12 @@ TEST(SwingUpLaw, ThesisLawAsPrinted) {
 TEST(SwingUpLaw, RejectsWhatItCannotUse) {
   SwingUpConfig c = SwingUpConfig::astrom();
   c.torque_limit = 0;
-  EXPECT_THROW(SwingUpLaw(model(), c), std::invalid_argument);
+  try {
+    SwingUpLaw(model(), c);
+    ADD_FAILURE() << "no error for a zero torque limit";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "swing-up: the torque limit must be positive and finite");
+  }
   c = SwingUpConfig::astrom();
   c.gain = -1;
   EXPECT_THROW(SwingUpLaw(model(), c), std::invalid_argument);
@@ -128,6 +134,37 @@ TEST(SwingUpSupervisor, SwitchesWithHysteresis) {
   EXPECT_NEAR(out.u[0], -(10 * 0.2 + 0.2), 1e-12);
   EXPECT_EQ(step(state(0.3, 0, 0.35, 0.2)).mode, kModeSwingUp);  // released
   EXPECT_EQ(step(state(0.3, 0, 0.2, 0.2)).mode, kModeSwingUp);   // not back before the catch region
+}
+
+TEST(SwingUpSupervisor, RejectsWhatItCannotUse) {
+  const SwingUpLaw law(model(), SwingUpConfig::astrom());
+  const Eigen::MatrixXd K = Eigen::MatrixXd::Zero(1, 4);
+  auto message = [&](Eigen::MatrixXd gain, std::unique_ptr<StateEstimator> est, SupervisorConfig c) {
+    try {
+      SwingUpSupervisor(law, std::move(gain), std::move(est), c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(K, nullptr, {}), "supervisor: no estimator");
+  EXPECT_EQ(message(Eigen::MatrixXd::Zero(1, 3), std::make_unique<Passthrough>(), {}), "supervisor: K must be 1x4");
+  EXPECT_NE(message(K, std::make_unique<Passthrough>(), SupervisorConfig{0.3, 0.5, 0.2, 0.1}).find("release angle > catch angle"),
+            std::string::npos);
+}
+
+TEST(SwingUpScenario, IsForTheSinglePendulum) {
+  static const GeneratedModel<furuta_double::Model> double_model;
+  const PlantSpec spec =
+      to_plant_spec(load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/furuta_double.yaml"));
+  try {
+    run_scenario("swingup", double_model, spec);
+    ADD_FAILURE() << "no error for the double pendulum";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("swingup: the swing-up is designed for the single pendulum"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SwingUpScenario, CaughtWithinTenSecondsAndHeldAcrossSeeds) {
