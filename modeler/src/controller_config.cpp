@@ -44,7 +44,10 @@ class Reader {
     c.sample_period = positive(root, "sample_period", c.sample_period);
     if (const YamlEntry* e = root.find("lqr")) {
       const YamlMap m(ctx_, *e, "lqr", {"q_diag", "r"}, "the LQR weights");
-      if (const YamlEntry* q = m.find("q_diag")) c.q_diag = list(*q, m.path("q_diag"));
+      if (const YamlEntry* q = m.find("q_diag")) {
+        c.q_diag = list(*q, m.path("q_diag"));
+        c.q_diag_at = q->value_at;
+      }
       c.r = positive(m, "r", c.r);
     }
     if (const YamlEntry* e = root.find("estimator")) {
@@ -93,7 +96,10 @@ class Reader {
     }
     if (const YamlEntry* e = root.find("encoders")) {
       const YamlMap m(ctx_, *e, "encoders", {"zero_angles"}, "the encoder settings");
-      if (const YamlEntry* z = m.find("zero_angles")) c.zero_angles = list(*z, m.path("zero_angles"));
+      if (const YamlEntry* z = m.find("zero_angles")) {
+        c.zero_angles = list(*z, m.path("zero_angles"));
+        c.zero_angles_at = z->value_at;
+      }
     }
     return c;
   }

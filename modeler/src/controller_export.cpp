@@ -72,7 +72,7 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
   Eigen::MatrixXd Q = thesis_state_weights(nq, false);
   if (!cfg.q_diag.empty()) {
     if (static_cast<int>(cfg.q_diag.size()) != nx)
-      throw SpecError(SourceLocation{cfg.source, 0, 0}, "lqr.q_diag",
+      throw SpecError(cfg.q_diag_at, "lqr.q_diag",
                       std::to_string(nx) + " weights (one per state)", std::to_string(cfg.q_diag.size()));
     Q = Eigen::Map<const Eigen::VectorXd>(cfg.q_diag.data(), nx).asDiagonal();
   }
@@ -97,7 +97,7 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
   const int ny = static_cast<int>(plant.sensors.size());
   if (!cfg.zero_angles.empty()) {
     if (static_cast<int>(cfg.zero_angles.size()) != ny)
-      throw SpecError(SourceLocation{cfg.source, 0, 0}, "encoders.zero_angles",
+      throw SpecError(cfg.zero_angles_at, "encoders.zero_angles",
                       std::to_string(ny) + " angles (one per sensor)", std::to_string(cfg.zero_angles.size()));
     zero = cfg.zero_angles;
   } else {

@@ -94,7 +94,9 @@ TEST(BadInput, BadControllerConfigNamesItsPlaceAndWritesNothing) {
   const CliRun q = furuta("generate '" + example("furuta_single") + "' --controller '" + config.string() +
                           "' -o '" + out.string() + "'");
   EXPECT_EQ(q.exit_code, 2) << q.err;
-  EXPECT_NE(q.err.find("lqr.q_diag: expected 4 weights (one per state), found 3"), std::string::npos) << q.err;
+  EXPECT_NE(q.err.find("ctl.yaml:1:15: error: lqr.q_diag: expected 4 weights (one per state), found 3"),
+            std::string::npos)
+      << q.err;
   EXPECT_EQ(snapshot(out), before) << "output directory changed";
   // An unknown plant integrator.
   const CliRun i = furuta("simulate '" + example("furuta_single") + "' --scenario swingup --integrator rk4");

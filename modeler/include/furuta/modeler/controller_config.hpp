@@ -49,6 +49,9 @@ struct ControllerConfig {
   double max_speed = 100.0;        ///< rad/s: an estimate beyond it is a fault
   std::vector<double> zero_angles; ///< per sensor; empty: 0 for the arm, π for pendulum links
   std::string source;              ///< file name ("" = defaults)
+  /// Where lqr.q_diag and encoders.zero_angles stand in the file, for errors found when the
+  /// model is known (their sizes).
+  SourceLocation q_diag_at, zero_angles_at;
 };
 
 /// Defaults only (no file).
