@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "furuta/runtime/ekf.hpp"
-#include "furuta/runtime/thesis_defaults.hpp"
 
 namespace furuta::scenario {
 
@@ -30,8 +29,6 @@ Setup::Setup(const DynamicsModel& m, const PlantSpec& s, const ScenarioOptions& 
 Eigen::VectorXd Setup::x0(const Eigen::VectorXd& fallback) const {
   return options.x0 ? *options.x0 : fallback;
 }
-
-Eigen::MatrixXd thesis_Q(int nq, bool linear) { return thesis_state_weights(nq, linear); }
 
 Eigen::MatrixXd input_weight(int nu, double r) { return Eigen::MatrixXd::Identity(nu, nu) * r; }
 

@@ -12,6 +12,7 @@
 #include "furuta/runtime/lqr.hpp"
 #include "furuta/runtime/plant.hpp"
 #include "furuta/runtime/scenarios.hpp"
+#include "furuta/runtime/thesis_defaults.hpp"
 
 namespace furuta::scenario {
 
@@ -32,8 +33,6 @@ struct Setup {
   Eigen::VectorXd x0(const Eigen::VectorXd& fallback) const;
 };
 
-/// Thesis weights (see scenarios.hpp); `linear` selects the double's linear-study weights.
-Eigen::MatrixXd thesis_Q(int nq, bool linear);
 Eigen::MatrixXd input_weight(int nu, double r);
 
 /// Pendulum angle displaced inside the linear region: 0.1 rad (single), 0.02 (double),

@@ -58,7 +58,7 @@ ScenarioResult swing_up_scenario(const Setup& s) {
     throw std::invalid_argument("swingup: the swing-up is designed for the single pendulum (2 joints, 1 input)");
   if (!(s.torque_limit > 0)) throw std::invalid_argument("swingup: the spec needs a torque limit");
   ScenarioResult r;
-  const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, false), input_weight(s.nu, 1));
+  const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, false), input_weight(s.nu, 1));
   record_gain(r, lqr);
   Eigen::VectorXd hanging = Eigen::VectorXd::Zero(s.nx);
   hanging[2] = M_PI;

@@ -85,7 +85,7 @@ ScenarioResult linear_open_loop(const Setup& s) {
 ScenarioResult lqr_linear(const Setup& s) {
   ScenarioResult r;
   const LinearModel lm(s.model, s.upright, VectorXd::Zero(s.nu));
-  const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, true), input_weight(s.nu, 1));
+  const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, true), input_weight(s.nu, 1));
   record_gain(r, lqr);
   VectorXd x0 = VectorXd::Zero(s.nx);
   x0[s.nx - 1] = 0.1;
@@ -100,7 +100,7 @@ ScenarioResult lqr_linear(const Setup& s) {
 ScenarioResult lqr_tracking(const Setup& s) {
   ScenarioResult r;
   const LinearModel lm(s.model, s.upright, VectorXd::Zero(s.nu));
-  const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, true), input_weight(s.nu, 1));
+  const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, true), input_weight(s.nu, 1));
   record_gain(r, lqr);
   VectorXd x0 = VectorXd::Zero(s.nx), xd = VectorXd::Zero(s.nx);
   x0[0] = M_PI;
@@ -125,7 +125,7 @@ ScenarioResult lqr_tracking(const Setup& s) {
 ScenarioResult lqr_estimator(const Setup& s) {
   ScenarioResult r;
   const LinearModel lm(s.model, s.upright, VectorXd::Zero(s.nu));
-  const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, true), input_weight(s.nu, 1));
+  const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, true), input_weight(s.nu, 1));
   record_gain(r, lqr);
   std::vector<std::complex<double>> poles;
   for (int i = 0; i < lqr.closed_loop_eigenvalues.size(); ++i)
@@ -153,7 +153,7 @@ ScenarioResult lqr_estimator(const Setup& s) {
 // estimates the velocities exactly); --counts-per-rev or noise options make them real.
 ScenarioResult lqr_nonlinear(const Setup& s) {
   ScenarioResult r;
-  const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, false), input_weight(s.nu, 1));
+  const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, false), input_weight(s.nu, 1));
   record_gain(r, lqr);
   const double sv = s.options.sensor_noise.value_or(0), sw = s.options.actuator_noise.value_or(0);
   const long counts = s.options.counts_per_rev.value_or(0);
@@ -169,7 +169,7 @@ ScenarioResult input_weight_runs(const Setup& s, double sv, double sw, long coun
                                  const std::string& title, bool estimates) {
   ScenarioResult r;
   for (double q2 : {1.0, 200.0}) {
-    const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, false), input_weight(s.nu, q2));
+    const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, false), input_weight(s.nu, q2));
     r.figures["K_norm_Q2_" + fmt(q2)] = lqr.K.norm();
     RunSpec run{"Q2 = " + fmt(q2), &s.model, sv, sw, counts, s.x0(linear_region_state(s.nq)),
                 s.duration(15), upright_summary(s), {}, lqr_ekf(s, lqr.K, sv, sw)};
@@ -189,7 +189,7 @@ ScenarioResult input_weight_study(const Setup& s) {
 ScenarioResult sweep(const Setup& s, const std::string& title, const std::string& what,
                      std::vector<double> values, double sv0, double sw0, long counts0) {
   ScenarioResult r;
-  const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, false), input_weight(s.nu, 1));
+  const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, false), input_weight(s.nu, 1));
   record_gain(r, lqr);
   // An option for the swept setting replaces the sweep (one run with the given value).
   if (what == "sensor" && s.options.sensor_noise) values = {*s.options.sensor_noise};
@@ -213,7 +213,7 @@ ScenarioResult sweep(const Setup& s, const std::string& title, const std::string
 // True against estimated velocity under noise (thesis fig. 27/31).
 ScenarioResult velocity_estimate(const Setup& s) {
   ScenarioResult r;
-  const LqrResult lqr = design_lqr(s, thesis_Q(s.nq, false), input_weight(s.nu, 1));
+  const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, false), input_weight(s.nu, 1));
   record_gain(r, lqr);
   const double sv = s.options.sensor_noise.value_or(s.nq == 2 ? 0.01 : 0.001);
   const double sw = s.options.actuator_noise.value_or(s.nq == 2 ? 0.01 : 0.0001);
