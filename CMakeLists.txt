@@ -29,8 +29,9 @@ set(FURUTA_WARNINGS -Wall -Wextra -Wpedantic)
 
 include(cmake/FurutaGenerate.cmake)
 
-add_subdirectory(runtime)
-add_subdirectory(modeler)
+add_subdirectory(runtime)   # furuta::runtime: Eigen, SUNDIALS
+add_subdirectory(modeler)   # furuta::modeler: GiNaC, yaml-cpp
+add_subdirectory(tools)     # furuta::tools and the furuta command: both of the above
 add_subdirectory(generated)
 
 if(FURUTA_BUILD_TESTS)

@@ -1,6 +1,6 @@
 # furuta_benchmarks: Google Benchmark timings of the generated models against the SymPy
 # baseline (bench/baseline, written by scripts/sympy_baseline.py) and the numeric
-# furuta::RigidBodyChain. scripts/bench_report.py runs it and prints the tables of
+# furuta::RigidBodyModel. scripts/bench_report.py runs it and prints the tables of
 # docs/benchmarks.md. Everything here is compiled with the same flags (the build type's).
 
 set(FURUTA_BENCH_MODELS single double triple)
@@ -32,11 +32,11 @@ add_executable(furuta_benchmarks
   finite_difference.cpp finite_difference.hpp
   runtime_benchmarks.cpp)
 target_link_libraries(furuta_benchmarks PRIVATE
-  benchmark::benchmark furuta::runtime furuta::modeler
+  benchmark::benchmark furuta::tools
   furuta::furuta_single furuta::furuta_double furuta::furuta_triple
   ${FURUTA_BENCH_BAKED_TARGETS} furuta_bench_sympy)
 target_compile_options(furuta_benchmarks PRIVATE ${FURUTA_WARNINGS})
-# The example specs, for furuta::RigidBodyChain (overridable at run time with the
+# The example specs, for furuta::RigidBodyModel (overridable at run time with the
 # environment variable FURUTA_EXAMPLES_DIR).
 target_compile_definitions(furuta_benchmarks PRIVATE
   FURUTA_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -1,7 +1,7 @@
 // The three benchmarked models (examples/furuta_{single,double,triple}.yaml) with every
 // implementation of their dynamics: the shipped generated code (parameters in a struct), the
 // same generated with --bake-parameters (bench/CMakeLists.txt), SymPy's q̈ in both parameter
-// forms (bench/baseline) and the numeric furuta::RigidBodyChain built from the spec.
+// forms (bench/baseline) and the numeric furuta::RigidBodyModel built from the spec.
 #pragma once
 
 #include <cstdlib>

@@ -13,7 +13,7 @@ namespace furuta::bench {
 
 /// One state of an n-joint model in the layouts the variants take: x = [q0, qd0, q1, qd1, …]
 /// (2n) for the generated `dynamics` kernels, q, qd (n) for forward dynamics and the SymPy
-/// baseline, u (1, the torque on joint 1). Eigen vectors so that RigidBodyChain's
+/// baseline, u (1, the torque on joint 1). Eigen vectors so that RigidBodyModel's
 /// Eigen::Ref arguments bind without a temporary.
 struct BenchState {
   Eigen::VectorXd x, q, qd, u;

@@ -6,7 +6,7 @@
 
 namespace furuta::bench {
 
-FiniteDifferenceJacobians::FiniteDifferenceJacobians(RigidBodyChain& chain, Method method)
+FiniteDifferenceJacobians::FiniteDifferenceJacobians(RigidBodyModel& chain, Method method)
     : chain_(chain),
       method_(method),
       n_(chain.num_joints()),

@@ -1,4 +1,4 @@
-// The numeric baseline for "f and both Jacobians": f(x, u) from furuta::RigidBodyChain and
+// The numeric baseline for "f and both Jacobians": f(x, u) from furuta::RigidBodyModel and
 // A = ∂f/∂x, B = ∂f/∂u by forward differences,
 //   A(:, j) ≈ (f(x + h_j e_j, u) − f(x, u)) / h_j,   h_j = √ε · max(1, |x_j|),
 // (and likewise for u), i.e. 1 + n_x + n_u evaluations of f, with f's q̈ from either the
@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "furuta/runtime/rigid_body_chain.hpp"
+#include "furuta/runtime/dynamics/rigid_body_model.hpp"
 
 namespace furuta::bench {
 
@@ -15,7 +15,7 @@ class FiniteDifferenceJacobians {
  public:
   enum class Method { kCrba, kAba };
 
-  FiniteDifferenceJacobians(RigidBodyChain& chain, Method method);
+  FiniteDifferenceJacobians(RigidBodyModel& chain, Method method);
 
   /// x = [q0, qd0, q1, qd1, …] (2n), u (m); writes xdot (2n), A (2n×2n) and B (2n×m), both
   /// row-major like the generated dynamics_jacobians. Allocation-free.
@@ -24,7 +24,7 @@ class FiniteDifferenceJacobians {
  private:
   void f(const double* x, const double* u, double* xdot);
 
-  RigidBodyChain& chain_;
+  RigidBodyModel& chain_;
   Method method_;
   int n_, m_;
   Eigen::VectorXd q_, qd_, u_, qdd_, xp_, up_, fp_;

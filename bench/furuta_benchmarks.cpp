@@ -8,13 +8,13 @@
 //     generated_dynamics               generated dynamics(x, u, p, xdot)
 //     generated_forward_dynamics       generated forward_dynamics(q, qd, u, p, qdd)
 //     baked_dynamics, baked_forward_dynamics   the same, generated with --bake-parameters
-//     rbc_crba, rbc_aba                RigidBodyChain::forward_dynamics (CRBA + RNEA +
+//     rbc_crba, rbc_aba                RigidBodyModel::forward_dynamics (CRBA + RNEA +
 //                                      Cholesky) and forward_dynamics_aba
 //     trig_floor                       only sin and cos of the pendulum angles q1 … q_{n−1},
 //                                      which every variant above computes: a lower bound
 //   jacobians/<model>/…  f(x, u) with A = ∂f/∂x and B = ∂f/∂u:
 //     generated_dynamics_jacobians, baked_dynamics_jacobians (analytic)
-//     rbc_crba_fd (baseline), rbc_aba_fd   RigidBodyChain + forward differences
+//     rbc_crba_fd (baseline), rbc_aba_fd   RigidBodyModel + forward differences
 // Every benchmark cycles through the same table of kNumStates random states
 // (bench_states.hpp) and passes its outputs to benchmark::DoNotOptimize.
 //
@@ -35,8 +35,8 @@
 #include "bench_states.hpp"
 #include "finite_difference.hpp"
 #include "furuta/modeler/spec.hpp"
-#include "furuta/modeler/spec_numeric.hpp"
-#include "furuta/runtime/rigid_body_chain.hpp"
+#include "furuta/tools/dh_table_from_spec.hpp"
+#include "furuta/runtime/dynamics/rigid_body_model.hpp"
 
 namespace furuta::bench {
 namespace {
@@ -48,8 +48,8 @@ const std::vector<BenchState>& states() {
 }
 
 template <class M>
-RigidBodyChain& chain() {
-  static RigidBodyChain c(to_numeric_chain(load_spec(example_path(M::kSpec))));
+RigidBodyModel& chain() {
+  static RigidBodyModel c(to_dh_table(load_spec(example_path(M::kSpec))));
   return c;
 }
 
@@ -119,7 +119,7 @@ void BM_forward_dynamics(benchmark::State& st) {
 template <class M, bool kAba>
 void BM_rbc(benchmark::State& st) {
   const std::vector<BenchState>& table = states<M>();
-  RigidBodyChain& c = chain<M>();
+  RigidBodyModel& c = chain<M>();
   Eigen::VectorXd qdd(M::kJoints);
   std::size_t i = 0;
   for (auto _ : st) {
@@ -238,9 +238,9 @@ bool check_model() {
     expect("SymPy q'' (parameters as arguments)", got, ref, n, 1e-9, worst_qdd, i);
     Eigen::VectorXd qdd(n);
     chain<M>().forward_dynamics(s.q, s.qd, s.u, qdd);
-    expect("RigidBodyChain CRBA", qdd.data(), ref, n, 1e-9, worst_qdd, i);
+    expect("RigidBodyModel CRBA", qdd.data(), ref, n, 1e-9, worst_qdd, i);
     chain<M>().forward_dynamics_aba(s.q, s.qd, s.u, qdd);
-    expect("RigidBodyChain ABA", qdd.data(), ref, n, 1e-9, worst_qdd, i);
+    expect("RigidBodyModel ABA", qdd.data(), ref, n, 1e-9, worst_qdd, i);
 
     double f0[nx], A0[nx * nx], B0[nx], f1[nx], A1[nx * nx], B1[nx];
     G::dynamics_jacobians(s.x.data(), s.u.data(), p, f0, A0, B0);

@@ -1,4 +1,5 @@
-# furuta::modeler — spec parsing, symbolic derivation (GiNaC), code generation.
+# furuta::modeler — spec parsing, symbolic derivation (GiNaC), code generation. It includes and
+# links nothing of the runtime (tests/architecture checks it).
 file(GLOB FURUTA_MODELER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 
 # The files of templates/ are compiled into the modeler, so the furuta command is
@@ -20,11 +21,7 @@ target_include_directories(furuta_modeler PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(furuta_modeler
-  PUBLIC PkgConfig::GINAC furuta::runtime
-  PRIVATE yaml-cpp fmt::fmt)
+  PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen
+  PRIVATE fmt::fmt)
 target_compile_options(furuta_modeler PRIVATE ${FURUTA_WARNINGS})
-target_compile_definitions(furuta_modeler PRIVATE FURUTA_VERSION="${PROJECT_VERSION}"
-                                                 FURUTA_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
-target_link_libraries(furuta_modeler PRIVATE ${CMAKE_DL_LIBS})
-
-add_subdirectory(cli)
+target_compile_definitions(furuta_modeler PRIVATE FURUTA_VERSION="${PROJECT_VERSION}")

@@ -19,7 +19,7 @@ are "times faster": baseline median / variant median, so > 1 means faster than t
 baseline. The repetitions of all benchmarks are randomly interleaved
 (--benchmark_enable_random_interleaving), so that a change of machine load during the run
 spreads over all variants instead of hitting a few. Forward dynamics is compared with SymPy's q-double-dot (parameters as numbers and
-as arguments) and with RigidBodyChain's CRBA; f with both Jacobians with RigidBodyChain
+as arguments) and with RigidBodyModel's CRBA; f with both Jacobians with RigidBodyModel
 (CRBA) plus forward differences. The runtime families are compared with the baselines of
 bench/runtime_benchmarks.cpp: a plain fixed-point Riccati iteration (DARE), the linear
 Kalman filter (EKF), CVODE alone (closed-loop sample), one worker thread (batch); the
@@ -43,15 +43,15 @@ FORWARD = [
     ("generated_forward_dynamics", "generated `forward_dynamics`"),
     ("baked_dynamics", "generated `dynamics`, baked parameters"),
     ("baked_forward_dynamics", "generated `forward_dynamics`, baked parameters"),
-    ("rbc_crba", "RigidBodyChain CRBA + RNEA + Cholesky"),
-    ("rbc_aba", "RigidBodyChain ABA"),
+    ("rbc_crba", "RigidBodyModel CRBA + RNEA + Cholesky"),
+    ("rbc_aba", "RigidBodyModel ABA"),
     ("trig_floor", "(floor: sin and cos of the pendulum angles only)"),
 ]
 JACOBIANS = [
     ("generated_dynamics_jacobians", "generated `dynamics_jacobians`"),
     ("baked_dynamics_jacobians", "generated `dynamics_jacobians`, baked parameters"),
-    ("rbc_crba_fd", "RigidBodyChain CRBA + forward differences"),
-    ("rbc_aba_fd", "RigidBodyChain ABA + forward differences"),
+    ("rbc_crba_fd", "RigidBodyModel CRBA + forward differences"),
+    ("rbc_aba_fd", "RigidBodyModel ABA + forward differences"),
 ]
 # Targets of docs/benchmarks.md, ns per call: forward dynamics, f with both Jacobians.
 TARGET_FORWARD = {"single": 25, "double": 60, "triple": 110}
@@ -352,7 +352,7 @@ def print_dynamics(t, cv):
           "cv: coefficient of variation over the repetitions.")
     print()
     print("| model | DOF | variant | median ns | cv | vs SymPy (numbers) | vs SymPy (arguments) "
-          "| vs RigidBodyChain CRBA |")
+          "| vs RigidBodyModel CRBA |")
     print("|---|---|---|---:|---:|---:|---:|---:|")
     for m in MODELS:
         base_n = t.get(("forward", m, "sympy_numbers"))
@@ -369,7 +369,7 @@ def print_dynamics(t, cv):
 
     print("### f(x, u) with both Jacobians A = ∂f/∂x, B = ∂f/∂u, ns per call")
     print()
-    print("| model | DOF | variant | median ns | cv | vs RigidBodyChain CRBA + differences |")
+    print("| model | DOF | variant | median ns | cv | vs RigidBodyModel CRBA + differences |")
     print("|---|---|---|---:|---:|---:|")
     for m in MODELS:
         base = t.get(("jacobians", m, "rbc_crba_fd"))

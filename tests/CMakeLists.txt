@@ -12,8 +12,10 @@ function(furuta_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area IN ITEMS spec runtime modeler generated cli physics consumer control estimation
-                      simulation scenarios controller swingup firmware)
+# The folders mirror the libraries: modeler/, runtime/, tools/ (and the furuta command),
+# generated/ (committed models, furuta_add_model), firmware/, consumer/ (find_package), and
+# architecture/ (what each library may include).
+foreach(area IN ITEMS architecture modeler runtime tools generated consumer firmware)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

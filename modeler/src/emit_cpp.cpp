@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "sha256.hpp"
-#include "template_engine.hpp"
+#include "furuta/modeler/template_engine.hpp"
 
 #ifndef FURUTA_VERSION
 #define FURUTA_VERSION "0.0.0"

@@ -1,6 +1,6 @@
 // The spec expression language: a small recursive-descent parser producing exact GiNaC
 // expressions (see expression_parser.hpp for the grammar).
-#include "expression_parser.hpp"
+#include "furuta/modeler/expression_parser.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,7 +1,7 @@
 // SpecError, the ModelSpec queries, --set overrides and load_spec.
 #include "furuta/modeler/spec.hpp"
 
-#include "expression_parser.hpp"
+#include "furuta/modeler/expression_parser.hpp"
 #include "spec_builder.hpp"
 
 #include <algorithm>
@@ -103,10 +103,8 @@ GiNaC::exmap ModelSpec::parameter_values() const {
 }
 
 double ModelSpec::evaluate(const SpecExpr& e) const {
-  return detail::evaluate_with(e, parameter_values());
+  return evaluate_with(e, parameter_values());
 }
-
-namespace detail {
 
 double evaluate_with(const SpecExpr& e, const GiNaC::exmap& values) {
   const std::string text = e.text.empty() ? "the default" : "'" + e.text + "'";
@@ -126,8 +124,6 @@ double evaluate_with(const SpecExpr& e, const GiNaC::exmap& values) {
   if (!std::isfinite(x)) throw SpecError(e.where, e.key, "a finite value", text + " overflows");
   return x;
 }
-
-}  // namespace detail
 
 Override parse_override(const std::string& text) {
   const std::size_t eq = text.find('=');

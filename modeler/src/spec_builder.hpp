@@ -7,8 +7,8 @@
 //   spec_validate.cpp    structural and numeric checks on the assembled spec
 #pragma once
 
-#include "expression_parser.hpp"
-#include "spec_yaml.hpp"
+#include "furuta/modeler/expression_parser.hpp"
+#include "furuta/modeler/spec_yaml.hpp"
 
 #include "furuta/modeler/spec.hpp"
 
@@ -70,8 +70,5 @@ class SpecBuilder {
   std::vector<SourceLocation> parameter_key_at;       ///< per parameter, its key
   SourceLocation dh_key_at;                           ///< the `dh:` key
 };
-
-/// Evaluates `e` with parameter values to a finite real double; SpecError otherwise.
-double evaluate_with(const SpecExpr& e, const GiNaC::exmap& values);
 
 }  // namespace furuta::detail

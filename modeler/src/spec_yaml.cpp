@@ -1,7 +1,7 @@
 // Reading yaml-cpp nodes with source locations, key checks and "did you mean" hints.
-#include "spec_yaml.hpp"
+#include "furuta/modeler/spec_yaml.hpp"
 
-#include "expression_parser.hpp"
+#include "furuta/modeler/expression_parser.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "template_engine.hpp"
+#include "furuta/modeler/template_engine.hpp"
 
 #include <stdexcept>
 #include <vector>

@@ -32,7 +32,7 @@ furuta_add_model(furuta_single_baked SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_
 
 furuta_add_gtest(generated_models_test
   SOURCES generated_models_test.cpp
-  LIBS furuta_chain5 single_float furuta_single_baked furuta::furuta_single furuta::modeler)
+  LIBS furuta_chain5 single_float furuta_single_baked furuta::furuta_single furuta::tools)
 target_compile_definitions(generated_models_test PRIVATE FURUTA_CHAIN5_SPEC="${chain5_spec}")
 furuta_add_gtest(sin_cos_test SOURCES sin_cos_test.cpp LIBS furuta::furuta_single single_float)
 

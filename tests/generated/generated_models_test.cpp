@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "furuta/modeler/spec.hpp"
-#include "furuta/modeler/spec_numeric.hpp"
-#include "furuta/runtime/rigid_body_chain.hpp"
+#include "furuta/tools/dh_table_from_spec.hpp"
+#include "furuta/runtime/dynamics/rigid_body_model.hpp"
 
 namespace {
 
@@ -119,7 +119,7 @@ TEST(GeneratedModels, Chain5MassMatrixIsSymmetricPositiveDefinite) {
 }
 
 TEST(GeneratedModels, Chain5AgreesWithNewtonEulerOfItsSpec) {
-  furuta::RigidBodyChain reference(furuta::to_numeric_chain(furuta::load_spec(FURUTA_CHAIN5_SPEC)));
+  furuta::RigidBodyModel reference(furuta::to_dh_table(furuta::load_spec(FURUTA_CHAIN5_SPEC)));
   ASSERT_EQ(reference.num_joints(), furuta_chain5::kNumJoints);
   ASSERT_EQ(reference.num_inputs(), furuta_chain5::kNumInputs);
   const furuta_chain5::Parameters p;

@@ -17,6 +17,7 @@ furuta_add_model(my_pendulum SPEC ${FURUTA_EXAMPLES_DIR}/furuta_double.yaml)
 add_executable(furuta_consumer main.cpp)
 target_link_libraries(furuta_consumer PRIVATE furuta::runtime furuta::furuta_single my_pendulum)
 
-# The modeler needs GiNaC, yaml-cpp and fmt, which find_package(furuta) found for it.
+# furuta::tools brings the modeler (GiNaC, yaml-cpp) and the runtime, which find_package(furuta)
+# found for it.
 add_executable(furuta_consumer_modeler modeler_main.cpp)
-target_link_libraries(furuta_consumer_modeler PRIVATE furuta::modeler furuta::furuta_single)
+target_link_libraries(furuta_consumer_modeler PRIVATE furuta::tools furuta::furuta_single)

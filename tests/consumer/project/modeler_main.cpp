@@ -3,8 +3,8 @@
 // furuta_single model against the runtime's Newton–Euler/CRBA dynamics of that chain.
 // Exit code 1 if the check fails.
 #include <furuta/modeler/spec.hpp>
-#include <furuta/modeler/spec_numeric.hpp>
-#include <furuta/runtime/rigid_body_chain.hpp>
+#include <furuta/tools/dh_table_from_spec.hpp>
+#include <furuta/runtime/dynamics/rigid_body_model.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const furuta::ModelSpec spec = furuta::load_spec(argv[1]);
-  furuta::RigidBodyChain reference(furuta::to_numeric_chain(spec));
+  furuta::RigidBodyModel reference(furuta::to_dh_table(spec));
   const furuta_single::Parameters p;
   const double x[4] = {0.7, -0.2, 2.4, 1.6};
   const double u = -0.4;

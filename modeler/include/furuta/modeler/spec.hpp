@@ -156,6 +156,10 @@ struct ModelSpec {
   double evaluate(const SpecExpr& e) const;
 };
 
+/// Evaluates `e` with the values of parameter_values() (computed once for many expressions) to
+/// a finite real double; SpecError at the expression's place otherwise.
+double evaluate_with(const SpecExpr& e, const GiNaC::exmap& values);
+
 /// One --set override: NAME=VALUE, VALUE an expression (may use other parameters).
 struct Override {
   std::string name;

@@ -1,0 +1,67 @@
+#include "furuta/runtime/control/supervisor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "furuta/runtime/simulation/simulation_log.hpp"
+
+namespace furuta {
+
+SwingUpSupervisor::SwingUpSupervisor(SwingUpLaw swing_up, Eigen::MatrixXd K,
+                                     std::unique_ptr<StateEstimator> estimator, SupervisorConfig config)
+    : swing_up_(std::move(swing_up)), K_(std::move(K)), estimator_(std::move(estimator)), config_(config) {
+  if (!estimator_) throw std::invalid_argument("supervisor: no estimator");
+  const int nx = estimator_->num_states();
+  if (K_.rows() != 1 || K_.cols() != nx)
+    throw std::invalid_argument("supervisor: K must be 1x" + std::to_string(nx));
+  if (!(config_.catch_angle > 0) || !(config_.catch_speed > 0) || config_.smoothing_time < 0 ||
+      !(config_.release_angle > config_.catch_angle))
+    throw std::invalid_argument("supervisor: expected catch angle and speed > 0, smoothing time >= 0 and "
+                                "release angle > catch angle");
+  x_ref_ = Eigen::VectorXd::Zero(nx);
+}
+
+double SwingUpSupervisor::lqr(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd e = x - x_ref_;
+  for (int i = 2; i < e.size(); i += 2) e[i] = wrap_angle(e[i]);
+  return -(K_ * e)(0);
+}
+
+ControlOutput SwingUpSupervisor::update(double t, const Eigen::VectorXd& y) {
+  const Eigen::VectorXd x = estimator_->correct(y);
+  const double th2 = std::fabs(wrap_angle(x[2]));
+  bool slow = true;
+  for (int i = 1; i < x.size(); i += 2) slow = slow && std::fabs(x[i]) < config_.catch_speed;
+  if (mode_ == kModeSwingUp) {
+    if (th2 < config_.catch_angle && slow) {
+      mode_ = config_.smoothing_time > 0 ? kModeCatch : kModeBalance;
+      mode_since_ = t;
+      x_ref_.setZero();
+      x_ref_[0] = x[0];  // balance about the arm angle of the catch
+    }
+  } else if (th2 > config_.release_angle) {
+    mode_ = kModeSwingUp;
+    mode_since_ = t;
+  } else if (mode_ == kModeCatch && t - mode_since_ >= config_.smoothing_time) {
+    mode_ = kModeBalance;
+  }
+  const double limit = swing_up_.config().torque_limit;
+  double u = 0;
+  if (mode_ == kModeSwingUp) {
+    u = swing_up_(x);
+  } else if (mode_ == kModeCatch) {
+    const double s = std::clamp((t - mode_since_) / config_.smoothing_time, 0.0, 1.0);
+    u = (1 - s) * swing_up_(x) + s * lqr(x);
+  } else {
+    u = lqr(x);
+  }
+  if (!std::isfinite(u)) u = 0;
+  u = std::clamp(u, -limit, limit);
+  ControlOutput out{Eigen::VectorXd::Constant(1, u), x, mode_};
+  estimator_->predict(out.u);
+  return out;
+}
+
+}  // namespace furuta

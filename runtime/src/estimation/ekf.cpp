@@ -1,0 +1,147 @@
+#include "furuta/runtime/estimation/ekf.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "furuta/runtime/numerics/expm.hpp"
+
+namespace furuta {
+namespace {
+
+constexpr const char* kWhere = "ExtendedKalmanFilter";
+
+const EkfOptions& checked(const EkfOptions& o) {
+  if (!(o.sample_period > 0.0) || !std::isfinite(o.sample_period))
+    throw std::invalid_argument(std::string(kWhere) +
+                                ": sample_period must be positive and finite, got " +
+                                std::to_string(o.sample_period));
+  if (o.rk4_substeps < 1)
+    throw std::invalid_argument(std::string(kWhere) + ": rk4_substeps must be >= 1, got " +
+                                std::to_string(o.rk4_substeps));
+  return o;
+}
+
+const Eigen::MatrixXd& checked_W(const DynamicsModel& model, const Eigen::MatrixXd& W) {
+  detail::check_size(W, model.num_inputs(), model.num_inputs(), kWhere, "W");
+  detail::check_covariance(W, false, kWhere, "W");
+  return W;
+}
+
+const Eigen::MatrixXd& checked_D(const DynamicsModel& model, const Eigen::MatrixXd& D) {
+  if (D.rows() < 1) throw std::invalid_argument(std::string(kWhere) + ": D must be non-empty");
+  detail::check_size(D, D.rows(), model.num_states(), kWhere, "D");
+  return D;
+}
+
+}  // namespace
+
+ExtendedKalmanFilter::ExtendedKalmanFilter(const DynamicsModel& model, const Eigen::MatrixXd& D,
+                                           const Eigen::MatrixXd& W, const Eigen::MatrixXd& V,
+                                           const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0,
+                                           const EkfOptions& options)
+    : StateEstimator(model.num_states(), static_cast<int>(D.rows()), model.num_inputs()),
+      model_(model),
+      options_(checked(options)),
+      W_(checked_W(model, W)),
+      corrector_(checked_D(model, D), V) {
+  const Eigen::Index nx = num_states(), nu = num_inputs();
+  x_hat_.resize(nx);
+  P_hat_.resize(nx, nx);
+  A_rm_.resize(nx, nx);
+  B_rm_.resize(nx, nu);
+  F_ = Eigen::MatrixXd::Zero(nx, nx);
+  G_ = Eigen::MatrixXd::Zero(nx, nu);
+  Phi_ = Eigen::MatrixXd::Identity(nx, nx);
+  Gamma_ = Eigen::MatrixXd::Zero(nx, nu);
+  GW_.resize(nx, nu);
+  tmp_.resize(nx, nx);
+  // One size for both predictions: without the state column, the last column stays zero.
+  const Eigen::Index n = nx + nu + 1;
+  M_ = Eigen::MatrixXd::Zero(n, n);
+  E_ = Eigen::MatrixXd::Zero(n, n);
+  expm_ = ExpmWorkspace(n);
+  for (Eigen::VectorXd* v : {&f_, &g0f_, &k1_, &k2_, &k3_, &k4_, &xs_}) v->resize(nx);
+  reset(x0, P0);
+}
+
+void ExtendedKalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0) {
+  detail::start_filter(x0, P0, num_states(), "ExtendedKalmanFilter::reset", x_bar_, x_hat_, P_bar_, P_hat_);
+  restart();
+}
+
+const Eigen::VectorXd& ExtendedKalmanFilter::do_correct(const Eigen::VectorXd& y) {
+  corrector_.correct(x_bar_, P_bar_, y, x_hat_, P_hat_);
+  return x_hat_;
+}
+
+void ExtendedKalmanFilter::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                     bool with_state) {
+  const Eigen::Index nx = num_states(), nu = num_inputs();
+  const double T = options_.sample_period;
+  // f, F̂ = ∂f/∂x, Ĝ = ∂f/∂u at (x̂, u) — row-major from the model.
+  model_.dynamics_jacobians(x.data(), u.data(), f_.data(), A_rm_.data(), B_rm_.data());
+  F_ = A_rm_;
+  G_ = B_rm_;
+  // exp([F̂ Ĝ f; 0 0 0] T) = [Φ̂ Γ̂0Ĝ Γ̂0f; 0 I 0; 0 0 1]  (Van Loan 1978).
+  M_.setZero();
+  M_.topLeftCorner(nx, nx) = T * F_;
+  M_.block(0, nx, nx, nu) = T * G_;
+  if (with_state) M_.block(0, nx + nu, nx, 1) = T * f_;
+  expm_.compute(M_, E_);  // allocation-free
+  Phi_ = E_.topLeftCorner(nx, nx);
+  Gamma_ = E_.block(0, nx, nx, nu);
+  if (with_state) g0f_ = E_.block(0, nx + nu, nx, 1);
+}
+
+void ExtendedKalmanFilter::integrate(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                     Eigen::VectorXd& x_out) {
+  // Classical RK4 with n equal steps h = T/n of ẋ = f(x, u), u held.
+  const int n = options_.rk4_substeps;
+  const double h = options_.sample_period / n;
+  x_out = x;
+  for (int s = 0; s < n; ++s) {
+    model_.dynamics(x_out.data(), u.data(), k1_.data());
+    xs_ = x_out + (0.5 * h) * k1_;
+    model_.dynamics(xs_.data(), u.data(), k2_.data());
+    xs_ = x_out + (0.5 * h) * k2_;
+    model_.dynamics(xs_.data(), u.data(), k3_.data());
+    xs_ = x_out + h * k3_;
+    model_.dynamics(xs_.data(), u.data(), k4_.data());
+    x_out += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+  }
+}
+
+void ExtendedKalmanFilter::do_predict(const Eigen::VectorXd& u) {
+  const bool linearized = options_.prediction == EkfPrediction::Linearized;
+  linearize(x_hat_, u, linearized);
+  if (linearized) {
+    // x̄(k+1) = Φ̂ x̂ + Γ̂0 [f(x̂, u) − F̂ x̂] = x̂ + Γ̂0 f(x̂, u)
+    x_bar_ = x_hat_ + g0f_;
+  } else {
+    integrate(x_hat_, u, x_bar_);
+  }
+  // P̄(k+1) = Φ̂ P̂ Φ̂ᵀ + Γ̂w W Γ̂wᵀ
+  tmp_.noalias() = Phi_ * P_hat_;
+  P_bar_.noalias() = tmp_ * Phi_.transpose();
+  GW_.noalias() = Gamma_ * W_;
+  P_bar_.noalias() += GW_ * Gamma_.transpose();
+  detail::symmetrize(P_bar_);
+}
+
+Eigen::VectorXd ExtendedKalmanFilter::propagate(const Eigen::VectorXd& x,
+                                                const Eigen::VectorXd& u) const {
+  detail::check_size(x, num_states(), "ExtendedKalmanFilter::propagate", "x");
+  detail::check_size(u, num_inputs(), "ExtendedKalmanFilter::propagate", "u");
+  ExtendedKalmanFilter scratch(*this);  // keeps this filter's workspace untouched
+  Eigen::VectorXd out(num_states());
+  if (options_.prediction == EkfPrediction::Linearized) {
+    scratch.linearize(x, u, true);
+    out = x + scratch.g0f_;
+  } else {
+    scratch.integrate(x, u, out);
+  }
+  return out;
+}
+
+}  // namespace furuta

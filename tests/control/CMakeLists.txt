@@ -1,9 +1,0 @@
-# Linear analysis and controllers: expm, c2d, linearize, controllability/PBH, DARE, CARE,
-# LQR, pole placement; and the thesis's double-pendulum study.
-set(FURUTA_CONTROL_TESTS expm c2d linearize controllability dare care lqr place)
-foreach(t IN LISTS FURUTA_CONTROL_TESTS)
-  furuta_add_gtest(${t}_test SOURCES ${t}_test.cpp control_test_util.hpp
-    LIBS furuta::runtime furuta::furuta_single furuta::furuta_double)
-endforeach()
-furuta_add_gtest(thesis_double_lqr_test SOURCES thesis_double_lqr_test.cpp control_test_util.hpp
-  LIBS furuta::runtime furuta::furuta_double)

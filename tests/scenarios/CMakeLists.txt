@@ -1,4 +1,0 @@
-# The thesis's studies as scenarios: outcomes asserted (never run times).
-furuta_add_gtest(scenarios_test SOURCES scenarios_test.cpp
-                 LIBS furuta::modeler furuta::furuta_single furuta::furuta_double)
-furuta_add_gtest(plot_test SOURCES plot_test.cpp LIBS furuta::runtime)

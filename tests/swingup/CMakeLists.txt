@@ -1,4 +1,0 @@
-# Energy swing-up, the supervisor's switch to LQR + EKF, and the swingup scenario: outcomes
-# asserted (caught, held, torque within its limit), never run times.
-furuta_add_gtest(swingup_test SOURCES swingup_test.cpp
-                 LIBS furuta::modeler furuta::furuta_single furuta::furuta_double)

@@ -1,0 +1,15 @@
+# The exported firmware controller, compiled as plain C++ on the host, against the CVODE
+# plant (software in the loop), and its safety behaviour.
+furuta_add_model(single_fw_controller SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_single.yaml
+                 NAME furuta_single_fw CONTROLLER)
+target_compile_options(single_fw_controller PRIVATE -Wall -Wextra -Wpedantic -Werror -fno-exceptions -fno-rtti)
+furuta_add_gtest(controller_sil_test SOURCES controller_sil_test.cpp
+                 LIBS single_fw_controller furuta::furuta_single furuta::tools)
+furuta_add_gtest(controller_config_test SOURCES controller_config_test.cpp LIBS furuta::tools)
+
+# The same controller with the rig's "motor off on leaving the window", in double.
+furuta_add_model(single_fw_controller_off SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_single.yaml
+                 NAME furuta_single_off CONTROLLER
+                 CONTROLLER_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/window_off.yaml)
+target_compile_options(single_fw_controller_off PRIVATE -Wall -Wextra -Wpedantic -Werror -fno-exceptions -fno-rtti)
+furuta_add_gtest(controller_window_test SOURCES controller_window_test.cpp LIBS single_fw_controller_off)

@@ -1,0 +1,79 @@
+// Controller config files: values, defaults, and errors with file, line, column and key.
+#include "furuta/tools/controller_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "furuta/tools/controller_export.hpp"
+
+namespace furuta {
+namespace {
+
+TEST(ControllerConfig, DefaultsAreTheThesisThresholdsWithTheAstromLaw) {
+  const ControllerConfig c = default_controller_config();
+  EXPECT_TRUE(c.single_precision);
+  EXPECT_DOUBLE_EQ(c.sample_period, 0.01);
+  EXPECT_EQ(c.swing_up_law, ControllerConfig::SwingUpLaw::kAstrom);
+  EXPECT_DOUBLE_EQ(c.swing_up_gain, 100);
+  // Choosing the thesis law without a gain gives the thesis's k = 0.8.
+  EXPECT_DOUBLE_EQ(parse_controller_config("swing_up: {law: thesis}\n", "c.yaml").swing_up_gain, 0.8);
+  EXPECT_DOUBLE_EQ(c.catch_angle, 0.1);
+  EXPECT_DOUBLE_EQ(c.catch_speed, 0.5);
+  EXPECT_EQ(c.dead_band_counts, 2);
+}
+
+TEST(ControllerConfig, ReadsEveryKey) {
+  const ControllerConfig c = parse_controller_config(R"(scalar: double
+sample_period: 0.005
+lqr: {q_diag: [2, 0, 3, 0], r: 10}
+estimator: {sensor_noise: 0.002, actuator_noise: 0.05, initial_variance: 0.1}
+swing_up: {law: thesis, gain: 1.5, acceleration_limit: 20}
+switch: {catch_angle: 6deg, catch_speed: 0.4, release_angle: 20deg, smoothing_time: 0}
+safety: {on_leaving_window: off, dead_band_counts: 3, max_speed: 50}
+encoders: {zero_angles: [0, pi]}
+)", "c.yaml");
+  EXPECT_FALSE(c.single_precision);
+  EXPECT_DOUBLE_EQ(c.sample_period, 0.005);
+  EXPECT_EQ(c.q_diag, (std::vector<double>{2, 0, 3, 0}));
+  EXPECT_DOUBLE_EQ(c.r, 10);
+  EXPECT_EQ(c.swing_up_law, ControllerConfig::SwingUpLaw::kThesis);
+  EXPECT_DOUBLE_EQ(c.swing_up_gain, 1.5);
+  EXPECT_DOUBLE_EQ(c.acceleration_limit, 20);
+  EXPECT_NEAR(c.catch_angle, 6 * M_PI / 180, 1e-15);
+  EXPECT_TRUE(c.off_on_leaving_window);
+  EXPECT_EQ(c.dead_band_counts, 3);
+  EXPECT_NEAR(c.zero_angles[1], M_PI, 1e-15);
+}
+
+void expect_error(const std::string& text, int line, int column, const std::string& key) {
+  try {
+    parse_controller_config(text, "c.yaml");
+    ADD_FAILURE() << "no error for " << text;
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.where().line, line) << e.what();
+    EXPECT_EQ(e.where().column, column) << e.what();
+    EXPECT_EQ(e.key(), key) << e.what();
+  }
+}
+
+TEST(ControllerConfig, ErrorsNameTheirPlace) {
+  expect_error("lqr: {q_diag: [1, 0, 1, 0], rr: 1}\n", 1, 29, "lqr.rr");       // unknown key (typo)
+  expect_error("sample_period: -0.01\n", 1, 16, "sample_period");             // not positive
+  expect_error("swing_up: {law: bang}\n", 1, 17, "swing_up.law");              // unknown law
+  expect_error("scalar: half\n", 1, 9, "scalar");
+  expect_error("switch: {catch_angle: 0.3, release_angle: 0.2}\n", 1, 43, "switch.release_angle");
+  expect_error("estimator: {sensor_noise: 1x}\n", 1, 28, "estimator.sensor_noise");  // unit
+}
+
+TEST(ControllerExport, RejectsModelsItCannotControl) {
+  ModelSpec spec = load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/furuta_single.yaml");
+  ControllerConfig c = default_controller_config();
+  c.q_diag = {1, 2, 3};
+  EXPECT_THROW(generate_controller(spec, c), SpecError);
+  spec.sensors.clear();
+  EXPECT_THROW(generate_controller(spec, default_controller_config()), SpecError);
+}
+
+}  // namespace
+}  // namespace furuta

@@ -1,0 +1,8 @@
+# Physics tests: closed forms, invariants, energy conservation, Jacobians, and equivalence of
+# generated code, symbolic evaluation and the numeric rigid-body reference.
+set(FURUTA_PHYSICS_LIBS furuta::tools
+    furuta::furuta_single furuta::furuta_double furuta::furuta_triple)
+foreach(test IN ITEMS trig_basis_test closed_form_test equivalence_test invariants_test jacobian_test
+                  energy_conservation_test general_chain_test)
+  furuta_add_gtest(${test} SOURCES ${test}.cpp LIBS ${FURUTA_PHYSICS_LIBS})
+endforeach()

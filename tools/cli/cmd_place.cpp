@@ -1,0 +1,89 @@
+// furuta place SPEC --dt T --poles p1,… [--at …] [--json]
+#include <complex>
+#include <iostream>
+#include <regex>
+
+#include "cli_json.hpp"
+#include "cli_model.hpp"
+#include "furuta/runtime/control/c2d.hpp"
+#include "furuta/runtime/control/linearize.hpp"
+#include "furuta/runtime/control/lqr.hpp"
+#include "furuta/runtime/control/place.hpp"
+
+namespace furuta::cli {
+namespace {
+
+struct Options {
+  SpecOptions spec;
+  std::string at = "upright";
+  double dt = 0.01;
+  std::string poles;
+  bool json = false;
+};
+
+// "0.95", "0.9+0.1j", "0.9-0.1i"
+std::vector<std::complex<double>> parse_poles(const std::string& text) {
+  std::vector<std::complex<double>> poles;
+  const std::regex re(R"(\s*([-+]?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)(?:\s*([-+])\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*[ij])?\s*)");
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::smatch m;
+    if (!std::regex_match(item, m, re))
+      throw UsageError("--poles: expected a number or a complex number like 0.9+0.1j, found '" + item + "'");
+    double im = 0;
+    if (m[2].matched) im = (m[2] == "-" ? -1 : 1) * std::stod(m[3]);
+    poles.emplace_back(std::stod(m[1]), im);
+  }
+  return poles;
+}
+
+int run(const Options& o) {
+  const LoadedModel m = load_model(o.spec);
+  const DynamicsModel& model = *m.model;
+  const int nx = model.num_states();
+  const std::vector<std::complex<double>> poles = parse_poles(o.poles);
+  if (static_cast<int>(poles.size()) != nx)
+    throw UsageError("--poles: expected " + std::to_string(nx) + " poles (one per state), found " +
+                     std::to_string(poles.size()));
+  const Eigen::VectorXd x = operating_point(model, o.at);
+  const Linearization lin = linearize(model, x, Eigen::VectorXd::Zero(model.num_inputs()));
+  const Discretization d = c2d(lin.F, lin.G, o.dt);
+  Eigen::MatrixXd K;
+  try {
+    K = model.num_inputs() == 1 ? acker(d.Phi, d.Gamma, poles) : place(d.Phi, d.Gamma, poles);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const Eigen::VectorXcd achieved = eigenvalues(d.Phi - d.Gamma * K);
+  if (o.json) {
+    nlohmann::json j;
+    j["state"] = model.state_names();
+    j["dt"] = o.dt;
+    j["K"] = to_json(K);
+    j["eig_closed_loop"] = to_json(achieved);
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "Pole placement for " << model.name() << " at " << o.at << ", T = " << o.dt
+            << " s; u = -K x\nK =\n" << to_text(K) << "\nachieved eigenvalues:";
+  for (int i = 0; i < achieved.size(); ++i) std::cout << " " << achieved[i];
+  std::cout << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_place_command(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "place", "Discrete pole placement at an equilibrium (Ackermann for one input)");
+  add_spec_options(*cmd, o->spec);
+  add_operating_point_options(*cmd, o->at, o->dt);
+  cmd->add_option("--poles", o->poles, "Desired closed-loop poles (z-plane): p1,p2,... e.g. 0.95,0.9+0.1j,0.9-0.1j")
+      ->required();
+  cmd->add_flag("--json", o->json, "JSON: K, eig_closed_loop");
+  cmd->callback([o] { exit_code() = run_guarded([o] { return run(*o); }); });
+}
+
+}  // namespace furuta::cli

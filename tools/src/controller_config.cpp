@@ -1,0 +1,162 @@
+#include "furuta/tools/controller_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "furuta/modeler/expression_parser.hpp"
+#include "furuta/modeler/spec_yaml.hpp"
+
+namespace furuta {
+namespace {
+
+using detail::YamlContext;
+using detail::YamlEntry;
+using detail::YamlMap;
+
+class Reader {
+ public:
+  Reader(const std::string& text, const std::string& file) : text_(text), ctx_(file, text_) {}
+
+  ControllerConfig read() {
+    ControllerConfig c = default_controller_config();
+    c.source = ctx_.file();
+    YAML::Node doc;
+    try {
+      doc = YAML::Load(text_);
+    } catch (const YAML::Exception& e) {
+      throw SpecError(SourceLocation{ctx_.file(), e.mark.line + 1, e.mark.column + 1}, "yaml",
+                      "valid YAML", "a syntax error (" + e.msg + ")");
+    }
+    if (!doc.IsDefined() || doc.IsNull()) return c;
+    const YamlMap root(ctx_, doc, "",
+                       {"scalar", "sample_period", "lqr", "estimator", "swing_up", "switch",
+                        "safety", "encoders"},
+                       "the controller config", SourceLocation{ctx_.file(), 1, 1});
+    if (const YamlEntry* e = root.find("scalar")) {
+      const std::string s = root.text("scalar");
+      if (s != "float" && s != "double") ctx_.fail(e->value_at, "scalar", "float or double", detail::describe(e->value));
+      c.single_precision = s == "float";
+    }
+    c.sample_period = positive(root, "sample_period", c.sample_period);
+    if (const YamlEntry* e = root.find("lqr")) {
+      const YamlMap m(ctx_, *e, "lqr", {"q_diag", "r"}, "the LQR weights");
+      if (const YamlEntry* q = m.find("q_diag")) {
+        c.q_diag = list(*q, m.path("q_diag"));
+        c.q_diag_at = q->value_at;
+      }
+      c.r = positive(m, "r", c.r);
+    }
+    if (const YamlEntry* e = root.find("estimator")) {
+      const YamlMap m(ctx_, *e, "estimator", {"sensor_noise", "actuator_noise", "initial_variance"},
+                      "the estimator's noise");
+      c.sensor_noise = non_negative(m, "sensor_noise", c.sensor_noise);
+      c.actuator_noise = positive(m, "actuator_noise", c.actuator_noise);
+      c.initial_variance = positive(m, "initial_variance", c.initial_variance);
+    }
+    if (const YamlEntry* e = root.find("swing_up")) {
+      const YamlMap m(ctx_, *e, "swing_up",
+                      {"law", "gain", "acceleration_limit", "centering_frequency", "centering_damping"},
+                      "the swing-up");
+      if (const YamlEntry* l = m.find("law")) {
+        const std::string s = m.text("law");
+        if (s != "thesis" && s != "astrom") ctx_.fail(l->value_at, m.path("law"), "thesis or astrom", detail::describe(l->value));
+        c.swing_up_law = s == "thesis" ? ControllerConfig::SwingUpLaw::kThesis : ControllerConfig::SwingUpLaw::kAstrom;
+        c.swing_up_gain = default_swing_up_gain(c.swing_up_law);
+      }
+      c.swing_up_gain = positive(m, "gain", c.swing_up_gain);
+      c.acceleration_limit = positive(m, "acceleration_limit", c.acceleration_limit);
+      c.centering_frequency = non_negative(m, "centering_frequency", c.centering_frequency);
+      c.centering_damping = non_negative(m, "centering_damping", c.centering_damping);
+    }
+    if (const YamlEntry* e = root.find("switch")) {
+      const YamlMap m(ctx_, *e, "switch", {"catch_angle", "catch_speed", "release_angle", "smoothing_time"},
+                      "the switching thresholds");
+      c.catch_angle = positive(m, "catch_angle", c.catch_angle);
+      c.catch_speed = positive(m, "catch_speed", c.catch_speed);
+      c.release_angle = positive(m, "release_angle", c.release_angle);
+      c.smoothing_time = non_negative(m, "smoothing_time", c.smoothing_time);
+      if (c.release_angle <= c.catch_angle)
+        ctx_.fail(m.find("release_angle") ? m.find("release_angle")->value_at : m.where(), m.path("release_angle"), "a release angle larger than the catch angle (hysteresis)",
+                  std::to_string(c.release_angle) + " <= " + std::to_string(c.catch_angle));
+    }
+    if (const YamlEntry* e = root.find("safety")) {
+      const YamlMap m(ctx_, *e, "safety", {"on_leaving_window", "dead_band_counts", "max_speed"},
+                      "the safety settings");
+      if (const YamlEntry* w = m.find("on_leaving_window")) {
+        const std::string s = m.text("on_leaving_window");
+        if (s != "swing_up" && s != "off") ctx_.fail(w->value_at, m.path("on_leaving_window"), "swing_up or off", detail::describe(w->value));
+        c.off_on_leaving_window = s == "off";
+      }
+      c.dead_band_counts = static_cast<int>(non_negative(m, "dead_band_counts", c.dead_band_counts));
+      c.max_speed = positive(m, "max_speed", c.max_speed);
+    }
+    if (const YamlEntry* e = root.find("encoders")) {
+      const YamlMap m(ctx_, *e, "encoders", {"zero_angles"}, "the encoder settings");
+      if (const YamlEntry* z = m.find("zero_angles")) {
+        c.zero_angles = list(*z, m.path("zero_angles"));
+        c.zero_angles_at = z->value_at;
+      }
+    }
+    return c;
+  }
+
+ private:
+  double number(const YAML::Node& node, const std::string& key) {
+    const SourceLocation at = ctx_.content_at(node);
+    if (!node.IsScalar()) ctx_.fail(ctx_.at(node), key, "a number", detail::describe(node));
+    try {
+      const detail::ParsedExpr p = detail::parse_expression(node.Scalar(), detail::ExprSymbols{});
+      const GiNaC::ex v = p.value.evalf();
+      if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+        return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    } catch (const detail::ExprError& e) {
+      ctx_.fail(YamlContext::shifted(at, e.offset), key, e.expected, e.found);
+    }
+    ctx_.fail(at, key, "a real number", detail::describe(node));
+  }
+  double value(const YamlMap& m, const std::string& key, double fallback, double min, bool strict) {
+    const YamlEntry* e = m.find(key);
+    if (!e) return fallback;
+    const double v = number(e->value, m.path(key));
+    if (!(strict ? v > min : v >= min))
+      ctx_.fail(e->value_at, m.path(key), strict ? "a positive number" : "a number >= 0", detail::describe(e->value));
+    return v;
+  }
+  double positive(const YamlMap& m, const std::string& key, double fallback) { return value(m, key, fallback, 0, true); }
+  double non_negative(const YamlMap& m, const std::string& key, double fallback) { return value(m, key, fallback, 0, false); }
+  std::vector<double> list(const YamlEntry& e, const std::string& key) {
+    if (!e.value.IsSequence() || e.value.size() == 0) ctx_.fail(e.value_at, key, "a list of numbers", detail::describe(e.value));
+    std::vector<double> v;
+    for (size_t i = 0; i < e.value.size(); ++i) v.push_back(number(e.value[i], key + "[" + std::to_string(i) + "]"));
+    return v;
+  }
+
+  std::string text_;
+  YamlContext ctx_;
+};
+
+}  // namespace
+
+ControllerConfig default_controller_config() { return ControllerConfig{}; }
+
+double default_swing_up_gain(ControllerConfig::SwingUpLaw law) {
+  return law == ControllerConfig::SwingUpLaw::kThesis ? 0.8 : 100.0;
+}
+
+ControllerConfig parse_controller_config(const std::string& text, const std::string& filename) {
+  return Reader(text, filename).read();
+}
+
+ControllerConfig load_controller_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read controller config " + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return parse_controller_config(s.str(), path);
+}
+
+}  // namespace furuta

@@ -1,0 +1,192 @@
+#include "furuta/tools/controller_export.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "furuta/tools/tape_export.hpp"
+#include "furuta/runtime/control/c2d.hpp"
+#include "furuta/runtime/estimation/estimators.hpp"
+#include "furuta/runtime/control/linearize.hpp"
+#include "furuta/runtime/control/lqr.hpp"
+#include "furuta/tools/studies/thesis_defaults.hpp"
+#include "furuta/modeler/template_engine.hpp"
+
+namespace furuta {
+namespace {
+
+[[noreturn]] void reject(const ModelSpec& spec, const std::string& key, const std::string& expected,
+                         const std::string& found) {
+  throw SpecError(SourceLocation{spec.source_path, 0, 0}, key, expected, found);
+}
+
+std::string lit(double v, bool fp32) { return cpp_literal(v, fp32); }
+
+std::string list(const std::vector<double>& v, bool fp32) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + lit(v[i], fp32);
+  return s;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+  return s;
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfig& cfg,
+                                    const std::string& basename) {
+  const std::string base = basename.empty() ? spec.name : basename;
+  const bool fp32 = cfg.single_precision;
+
+  // The model the controller is designed on (double precision, the spec's parameters).
+  const TapeModel model(make_tape(spec));
+  const PlantSpec plant = to_plant_spec(spec);
+  const int nq = model.num_joints(), nx = model.num_states();
+  if (model.num_inputs() != 1)
+    reject(spec, "dh", "exactly one actuated joint for the exported controller",
+           std::to_string(model.num_inputs()));
+  if (nq < 2) reject(spec, "dh", "an arm and at least one pendulum link", std::to_string(nq) + " joint");
+  if (!plant.actuator || plant.actuator->torque_limit <= 0)
+    reject(spec, "actuator.torque_limit", "a torque limit (the swing-up saturates at it)", "none");
+  if (plant.sensors.empty()) reject(spec, "sensors", "encoders on the measured joints", "no sensor");
+  for (const SensorSpec& s : plant.sensors)
+    if (s.counts_per_rev <= 0)
+      reject(spec, "sensors", "encoders with counts_per_rev > 0 (the controller reads counts)",
+             "an ideal sensor on " + plant.joint_names[s.joint]);
+  const double umax = plant.actuator->torque_limit;
+  const double T = cfg.sample_period;
+
+  // LQR about upright: K from the DARE of the ZOH model.
+  const Eigen::VectorXd up = Eigen::VectorXd::Zero(nx), u0 = Eigen::VectorXd::Zero(1);
+  const Linearization lin = linearize(model, up, u0);
+  const Discretization d = c2d(lin.F, lin.G, T);
+  Eigen::MatrixXd Q = thesis_state_weights(nq, false);
+  if (!cfg.q_diag.empty()) {
+    if (static_cast<int>(cfg.q_diag.size()) != nx)
+      throw SpecError(cfg.q_diag_at, "lqr.q_diag",
+                      std::to_string(nx) + " weights (one per state)", std::to_string(cfg.q_diag.size()));
+    Q = Eigen::Map<const Eigen::VectorXd>(cfg.q_diag.data(), nx).asDiagonal();
+  }
+  const LqrResult lqr = dlqr(d.Phi, d.Gamma, Q, Eigen::MatrixXd::Identity(1, 1) * cfg.r);
+
+  // Energies of the swing-up: U_h with the first pendulum link horizontal, E_d above it.
+  Eigen::VectorXd horizontal = up;
+  horizontal[2] = M_PI / 2;
+  const double U_h = model.potential(horizontal), E_d = model.potential(up) - U_h;
+  Eigen::MatrixXd H(nq, nq);
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nq);
+  model.mass_matrix(q0.data(), H.data());  // symmetric: row- or column-major alike
+  const double kappa = H(1, 0);
+
+  std::vector<double> K(lqr.K.data(), lqr.K.data() + nx), V, zero;
+  std::vector<std::string> counts, measured;
+  for (const SensorSpec& s : plant.sensors) {
+    V.push_back(cfg.sensor_noise * cfg.sensor_noise + quantisation_variance(s.counts_per_rev));
+    counts.push_back(std::to_string(s.counts_per_rev));
+    measured.push_back(std::to_string(s.joint));
+  }
+  const int ny = static_cast<int>(plant.sensors.size());
+  if (!cfg.zero_angles.empty()) {
+    if (static_cast<int>(cfg.zero_angles.size()) != ny)
+      throw SpecError(cfg.zero_angles_at, "encoders.zero_angles",
+                      std::to_string(ny) + " angles (one per sensor)", std::to_string(cfg.zero_angles.size()));
+    zero = cfg.zero_angles;
+  } else {
+    for (const SensorSpec& s : plant.sensors) zero.push_back(s.joint == 1 ? M_PI : 0.0);
+  }
+  const bool motor = plant.actuator->motor.has_value();
+  const MotorSpec m = motor ? *plant.actuator->motor : MotorSpec{};
+  const bool thesis_law = cfg.swing_up_law == ControllerConfig::SwingUpLaw::kThesis;
+
+  ControllerFiles out;
+  EmitOptions model_options;
+  model_options.basename = base;
+  model_options.codegen.single_precision = fp32;
+  model_options.codegen.bake_parameters = true;
+  out.model = generate_cpp(spec, model_options);
+
+  TemplateValues v;
+  std::string banner = out.model.header.substr(0, out.model.header.find("\n//\n"));
+  banner += "\n// Controller config: " + (cfg.source.empty() ? std::string("defaults") : cfg.source);
+  std::ostringstream summary;
+  summary << "//   sample period T = " << fmt(T) << " s; K = [" << joined([&] {
+    std::vector<std::string> k;
+    for (double x : K) k.push_back(fmt(x));
+    return k;
+  }()) << "] (Q = diag(" << joined([&] {
+    std::vector<std::string> q;
+    for (int i = 0; i < nx; ++i) q.push_back(fmt(Q(i, i)));
+    return q;
+  }()) << "), R = " << fmt(cfg.r) << ")\n"
+          << "//   EKF: sigma_v = " << fmt(cfg.sensor_noise) << " rad, sigma_w = " << fmt(cfg.actuator_noise)
+          << " N m, P0 = " << fmt(cfg.initial_variance) << " I\n"
+          << "//   swing-up: " << (thesis_law ? "thesis law, gain " + fmt(cfg.swing_up_gain) + " N m"
+                         : "Astrom-Furuta law, gain " + fmt(cfg.swing_up_gain) +
+                               " rad/s^2, limit " + fmt(cfg.acceleration_limit) + " rad/s^2, centering " +
+                               fmt(cfg.centering_frequency) + " rad/s, damping " + fmt(cfg.centering_damping))
+          << ", E_d = " << fmt(E_d) << " J, kappa = " << fmt(kappa)
+          << "; torque limit " << fmt(umax) << " N m\n"
+          << "//   switch: catch below " << fmt(cfg.catch_angle) << " rad and " << fmt(cfg.catch_speed)
+          << " rad/s, release beyond " << fmt(cfg.release_angle) << " rad ("
+          << (cfg.off_on_leaving_window ? "motor off" : "swing up again") << "), smoothing "
+          << fmt(cfg.smoothing_time) << " s";
+  v.text["BANNER"] = banner;
+  v.text["CONSTANTS_SUMMARY"] = summary.str();
+  v.text["NAME"] = spec.name;
+  v.text["NAMESPACE"] = base + "_controller";
+  v.text["HEADER"] = base + "_controller.hpp";
+  v.text["MODEL_HEADER"] = out.model.header_name;
+  v.text["MODEL_NAMESPACE"] = base;
+  std::string guard = "FURUTA_GENERATED_";
+  for (char ch : base + "_CONTROLLER") guard += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  v.text["GUARD"] = guard + "_HPP_";
+  v.text["SCALAR"] = fp32 ? "float" : "double";
+  v.text["NX"] = std::to_string(nx);
+  v.text["NY"] = std::to_string(ny);
+  v.text["DT"] = lit(T, fp32);
+  v.text["COUNTS"] = joined(counts);
+  v.text["UMAX"] = lit(umax, fp32);
+  v.text["K"] = list(K, fp32);
+  v.text["MEASURED"] = joined(measured);
+  v.text["ZERO_ANGLES"] = list(zero, fp32);
+  v.text["V_DIAG"] = list(V, fp32);
+  v.text["W"] = lit(cfg.actuator_noise * cfg.actuator_noise, fp32);
+  v.text["P0"] = lit(cfg.initial_variance, fp32);
+  v.text["U_H"] = lit(U_h, fp32);
+  v.text["E_D"] = lit(E_d, fp32);
+  v.text["ASTROM_LAW"] = thesis_law ? "false" : "true";
+  v.text["ACCEL_LIMIT"] = lit(cfg.acceleration_limit, fp32);
+  v.text["CENTER_K"] = lit(cfg.centering_frequency * cfg.centering_frequency, fp32);
+  v.text["CENTER_D"] = lit(2 * cfg.centering_damping * cfg.centering_frequency, fp32);
+  v.text["PUMP_SIGN"] = lit(kappa >= 0 ? 1.0 : -1.0, fp32);
+  v.text["SWING_GAIN"] = lit(cfg.swing_up_gain, fp32);
+  v.text["CATCH_ANGLE"] = lit(cfg.catch_angle, fp32);
+  v.text["CATCH_SPEED"] = lit(cfg.catch_speed, fp32);
+  v.text["RELEASE_ANGLE"] = lit(cfg.release_angle, fp32);
+  v.text["SMOOTHING"] = lit(cfg.smoothing_time, fp32);
+  v.text["OFF_ON_LEAVING"] = cfg.off_on_leaving_window ? "true" : "false";
+  v.text["DEAD_BAND"] = std::to_string(cfg.dead_band_counts);
+  v.text["MAX_SPEED"] = lit(cfg.max_speed, fp32);
+  v.text["HAS_MOTOR"] = motor ? "true" : "false";
+  v.text["R"] = lit(motor ? m.resistance : 1.0, fp32);
+  v.text["KT"] = lit(motor ? m.kt : 1.0, fp32);
+  v.text["KE"] = lit(motor ? m.ke() : 0.0, fp32);
+  v.text["SUPPLY"] = lit(motor ? m.supply_voltage : 1.0, fp32);
+  v.text["PI"] = lit(M_PI, fp32);
+  out.controller.header_name = base + "_controller.hpp";
+  out.controller.source_name = base + "_controller.cpp";
+  out.controller.header = render_template("controller.in.hpp", embedded_template("controller.in.hpp"), v);
+  out.controller.source = render_template("controller.in.cpp", embedded_template("controller.in.cpp"), v);
+  return out;
+}
+
+}  // namespace furuta

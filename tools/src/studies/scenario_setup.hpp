@@ -1,0 +1,89 @@
+// Building blocks shared by the scenarios (private to the runtime): the linear design about
+// upright, the thesis's weights and initial states, estimators, one simulated run, plots.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "furuta/runtime/control/c2d.hpp"
+#include "furuta/runtime/simulation/closed_loop.hpp"
+#include "furuta/runtime/control/controllers.hpp"
+#include "furuta/runtime/control/linearize.hpp"
+#include "furuta/runtime/control/lqr.hpp"
+#include "furuta/runtime/simulation/plant.hpp"
+#include "furuta/tools/studies/scenarios.hpp"
+#include "furuta/tools/studies/thesis_defaults.hpp"
+
+namespace furuta::scenario {
+
+struct Setup {
+  Setup(const DynamicsModel& m, const PlantSpec& s, const ScenarioOptions& o);
+
+  const DynamicsModel& model;
+  PlantSpec spec;
+  ScenarioOptions options;
+  int nq, nx, nu;
+  Eigen::VectorXd upright;  ///< x = 0
+  Linearization lin;        ///< about upright, u = 0
+  Discretization disc;      ///< ZOH with options.dt
+  double torque_limit;      ///< from the spec (0 = none)
+  long spec_counts;         ///< encoder counts of the spec's first sensor (0 = ideal)
+
+  double duration(double fallback) const { return options.duration.value_or(fallback); }
+  Eigen::VectorXd x0(const Eigen::VectorXd& fallback) const;
+};
+
+Eigen::MatrixXd input_weight(int nu, double r);
+
+/// Pendulum angle displaced inside the linear region: 0.1 rad (single), 0.02 (double),
+/// 0.01 (more links) on the first pendulum link.
+Eigen::VectorXd linear_region_state(int nq);
+
+LqrResult design_lqr(const Setup& s, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+
+/// What one run is made of.
+struct RunSpec {
+  std::string label;
+  const DynamicsModel* plant_model = nullptr;  ///< nonlinear model, or a LinearModel
+  double sensor_noise = 0, actuator_noise = 0;
+  long counts_per_rev = 0;
+  Eigen::VectorXd x0;
+  double duration = 5;
+  SummaryOptions summary;
+  /// Torque limit of the plant, N·m: the spec's unless set (0 = none, as the thesis's linear
+  /// studies, which ran MATLAB's dlsim without saturation).
+  std::optional<double> torque_limit;
+  /// Builds the controller for the plant (which it may read, e.g. the true state).
+  std::function<std::unique_ptr<Controller>(const Plant&)> controller;
+};
+
+ScenarioRun simulate(const Setup& s, const RunSpec& r);
+
+/// EKF on the nonlinear model for a plant's sensors: W = max(σ_w², 10⁻⁶), V = σ_v² + Δ²/12,
+/// started at x̂ = x_est0 with P0 = 10⁻² I.
+std::unique_ptr<StateEstimator> make_ekf(const Setup& s, const Plant& plant, double sensor_noise,
+                                         double actuator_noise, const Eigen::VectorXd& x_est0);
+
+/// LQR on the EKF's estimate, torque limited by the spec.
+std::function<std::unique_ptr<Controller>(const Plant&)> lqr_ekf(const Setup& s,
+                                                                 const Eigen::MatrixXd& K,
+                                                                 double sensor_noise,
+                                                                 double actuator_noise);
+
+/// Summary criteria for regulation about upright: settled within 0.02 rad on the angles and
+/// 0.2 rad/s on the velocities; stayed up = the pendulum links never beyond 0.5 rad.
+SummaryOptions upright_summary(const Setup& s);
+
+/// The usual figure: arm angle, pendulum angles, velocities, torque (one series per run
+/// where runs are compared); with `estimates`, estimated velocities and the error.
+PlotSpec response_plot(const Setup& s, const std::string& title, const std::vector<ScenarioRun>& runs,
+                       bool estimates);
+
+/// Swing-up from hanging at rest to balance (thesis §2.4): scenario_swingup.cpp.
+ScenarioResult swing_up_scenario(const Setup& s);
+
+/// Copies the gain's entries into figures as K_0, K_1, … and its closed-loop poles' largest
+/// modulus.
+void record_gain(ScenarioResult& r, const LqrResult& lqr);
+
+}  // namespace furuta::scenario

@@ -1,0 +1,124 @@
+// The swing-up scenario (thesis §2.4, figs. 33–35): from hanging at rest, energy swing-up,
+// the catch into LQR + EKF balance, held. Runs: the Åström–Furuta law with ideal sensors;
+// the same with 512-count encoders and noise (σ_v = 0.001 rad, σ_w = 0.01 N·m, or the
+// options'); the thesis's torque law with ideal sensors.
+#include <algorithm>
+#include <cmath>
+
+#include "furuta/runtime/control/supervisor.hpp"
+#include "scenario_setup.hpp"
+
+namespace furuta::scenario {
+namespace {
+
+// Catch time, swings before it (reversals of the first pendulum link), held after it.
+void swing_up_figures(ScenarioRun& run) {
+  const std::vector<LogRow>& rows = run.log.rows();
+  double catch_time = NAN;
+  int reversals = 0, released = 0;
+  double closest = M_PI;  // min |wrap θ2| before the catch
+
+  bool caught = false;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const LogRow& r = rows[k];
+    const bool balancing = r.mode == kModeCatch || r.mode == kModeBalance;
+    if (!caught) {
+      closest = std::min(closest, std::fabs(wrap_angle(r.x[2])));
+      if (balancing) {
+        caught = true;
+        catch_time = r.t;
+      } else if (k > 0 && rows[k - 1].x[3] * r.x[3] < 0) {
+        ++reversals;
+      }
+    } else if (!balancing && rows[k - 1].mode != r.mode) {
+      ++released;
+    }
+  }
+  // Settled: from this sample on, the pendulum within 0.02 rad of upright (wrapped) and
+  // slower than 0.2 rad/s (the arm balances wherever it was caught).
+  auto inside = [](const Eigen::VectorXd& x) { return std::fabs(wrap_angle(x[2])) <= 0.02 && std::fabs(x[3]) <= 0.2; };
+  double settled = NAN;
+  if (inside(run.log.final_state()))
+    for (size_t k = rows.size(); k-- > 0 && inside(rows[k].x);) settled = rows[k].t;
+  run.summary.settling_time = settled;
+  const double final_angle = std::fabs(wrap_angle(run.log.final_state()[2]));
+  const bool held = caught && released == 0 && final_angle < 0.05 && run.summary.completed;
+  run.figures["catch_time"] = catch_time;
+  run.figures["swings"] = reversals;
+  run.figures["releases"] = released;
+  run.figures["held"] = held ? 1 : 0;
+  run.figures["closest_to_upright"] = closest;
+  run.summary.stayed_up = held;
+}
+
+}  // namespace
+
+ScenarioResult swing_up_scenario(const Setup& s) {
+  if (s.nq != 2 || s.nu != 1)
+    throw std::invalid_argument("swingup: the swing-up is designed for the single pendulum (2 joints, 1 input)");
+  if (!(s.torque_limit > 0)) throw std::invalid_argument("swingup: the spec needs a torque limit");
+  ScenarioResult r;
+  const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, false), input_weight(s.nu, 1));
+  record_gain(r, lqr);
+  Eigen::VectorXd hanging = Eigen::VectorXd::Zero(s.nx);
+  hanging[2] = M_PI;
+  const Eigen::VectorXd x0 = s.x0(hanging);
+
+  struct Case {
+    std::string label;
+    SwingUpConfig law;
+    double sv, sw;
+    long counts;
+  };
+  const std::vector<Case> cases{
+      {"Astrom-Furuta, ideal sensors", SwingUpConfig::astrom(s.torque_limit), 0, 0, 0},
+      {"Astrom-Furuta, 512 counts + noise", SwingUpConfig::astrom(s.torque_limit),
+       s.options.sensor_noise.value_or(0.001), s.options.actuator_noise.value_or(0.01),
+       s.options.counts_per_rev.value_or(512)},
+      {"thesis law, ideal sensors", SwingUpConfig::thesis(s.torque_limit), 0, 0, 0},
+  };
+  const SummaryOptions summary = upright_summary(s);  // settling and "up" replaced below
+  for (const Case& c : cases) {
+    RunSpec run{c.label, &s.model, c.sv, c.sw, c.counts, x0, s.duration(10), summary, {},
+                [&s, &c, &lqr, x0](const Plant& plant) -> std::unique_ptr<Controller> {
+                  return std::make_unique<SwingUpSupervisor>(
+                      SwingUpLaw(s.model, c.law), lqr.K, make_ekf(s, plant, c.sv, c.sw, x0));
+                }};
+    ScenarioRun result = simulate(s, run);
+    swing_up_figures(result);
+    r.runs.push_back(std::move(result));
+  }
+  const SwingUpLaw law(s.model, SwingUpConfig::astrom(s.torque_limit));
+  r.figures["target_energy"] = law.target_energy();
+  r.figures["coupling_kappa"] = law.coupling();
+
+  // Figures 33–35: angles, energy (total and potential), torque, mode.
+  const std::vector<std::string> j = s.model.joint_names();
+  PlotSpec& p = r.plot;
+  p.title = "Swing-up of " + s.model.name() + " and the switch to LQR";
+  p.columns = 2;
+  auto per_run = [&](const std::string& column, const std::string& suffix = "") {
+    std::vector<PlotSeries> v;
+    for (size_t i = 0; i < r.runs.size(); ++i) v.push_back({column, r.runs[i].label + suffix, "lines", static_cast<int>(i)});
+    return v;
+  };
+  p.panels.push_back({"Arm angle", "t [s]", "rad", "t", per_run(j[0])});
+  p.panels.push_back({"Pendulum angle (upright at multiples of 2 pi)", "t [s]", "rad", "t", per_run(j[1])});
+  PlotPanel energy{"Energy, ideal sensors (Astrom-Furuta)", "t [s]", "J", "t",
+                   {{"energy", "total E", "lines", 0}, {"potential", "potential U", "lines", 0}}};
+  p.panels.push_back(energy);
+  p.panels.push_back({"Motor torque", "t [s]", "N m", "t", per_run("u_applied")});
+  p.panels.push_back({"Mode (2 swing-up, 3 catch, 4 balance)", "t [s]", "", "t", per_run("mode")});
+  p.panels.push_back({"Phase plane, " + j[1] + " (upright at a multiple of 2 pi)", j[1] + " [rad]",
+                      j[1] + "_dot [rad/s]", j[1], {{j[1] + "_dot", r.runs[0].label, "lines", 0}}});
+  for (const ScenarioRun& run : r.runs)
+    if (std::isnan(run.figures.at("catch_time")))
+      r.notes.push_back(run.label + ": never caught; closest to upright " +
+                        std::to_string(run.figures.at("closest_to_upright")) +
+                        " rad. The thesis's torque law regulates the total energy, so the arm's kinetic "
+                        "energy counts towards E_d and the pendulum stops short; the Astrom-Furuta law "
+                        "pumps the pendulum's own energy through the arm's acceleration");
+  return r;
+}
+
+}  // namespace furuta::scenario
