@@ -6,8 +6,9 @@
 
 namespace furuta::bench {
 
-FiniteDifferenceJacobians::FiniteDifferenceJacobians(RigidBodyModel& chain, Method method)
+FiniteDifferenceJacobians::FiniteDifferenceJacobians(const RigidBodyModel& chain, Method method)
     : chain_(chain),
+      data_(chain),
       method_(method),
       n_(chain.num_joints()),
       m_(chain.num_inputs()),
@@ -26,9 +27,9 @@ void FiniteDifferenceJacobians::f(const double* x, const double* u, double* xdot
   }
   for (int j = 0; j < m_; ++j) u_[j] = u[j];
   if (method_ == Method::kCrba)
-    chain_.forward_dynamics(q_, qd_, u_, qdd_);
+    chain_.forward_dynamics(data_, q_, qd_, u_, qdd_);
   else
-    chain_.forward_dynamics_aba(q_, qd_, u_, qdd_);
+    chain_.forward_dynamics_aba(data_, q_, qd_, u_, qdd_);
   for (int k = 0; k < n_; ++k) {
     xdot[2 * k] = qd_[k];
     xdot[2 * k + 1] = qdd_[k];

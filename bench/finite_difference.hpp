@@ -15,7 +15,7 @@ class FiniteDifferenceJacobians {
  public:
   enum class Method { kCrba, kAba };
 
-  FiniteDifferenceJacobians(RigidBodyModel& chain, Method method);
+  FiniteDifferenceJacobians(const RigidBodyModel& chain, Method method);
 
   /// x = [q0, qd0, q1, qd1, …] (2n), u (m); writes xdot (2n), A (2n×2n) and B (2n×m), both
   /// row-major like the generated dynamics_jacobians. Allocation-free.
@@ -24,7 +24,8 @@ class FiniteDifferenceJacobians {
  private:
   void f(const double* x, const double* u, double* xdot);
 
-  RigidBodyModel& chain_;
+  const RigidBodyModel& chain_;
+  RigidBodyData data_;
   Method method_;
   int n_, m_;
   Eigen::VectorXd q_, qd_, u_, qdd_, xp_, up_, fp_;

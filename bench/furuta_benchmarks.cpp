@@ -48,8 +48,8 @@ const std::vector<BenchState>& states() {
 }
 
 template <class M>
-RigidBodyModel& chain() {
-  static RigidBodyModel c(to_dh_table(load_spec(example_path(M::kSpec))));
+const RigidBodyModel& chain() {
+  static const RigidBodyModel c(to_dh_table(load_spec(example_path(M::kSpec))));
   return c;
 }
 
@@ -119,15 +119,16 @@ void BM_forward_dynamics(benchmark::State& st) {
 template <class M, bool kAba>
 void BM_rbc(benchmark::State& st) {
   const std::vector<BenchState>& table = states<M>();
-  RigidBodyModel& c = chain<M>();
+  const RigidBodyModel& c = chain<M>();
+  RigidBodyData d(c);
   Eigen::VectorXd qdd(M::kJoints);
   std::size_t i = 0;
   for (auto _ : st) {
     const BenchState& s = table[i++ & kStateMask];
     if (kAba)
-      c.forward_dynamics_aba(s.q, s.qd, s.u, qdd);
+      c.forward_dynamics_aba(d, s.q, s.qd, s.u, qdd);
     else
-      c.forward_dynamics(s.q, s.qd, s.u, qdd);
+      c.forward_dynamics(d, s.q, s.qd, s.u, qdd);
     benchmark::DoNotOptimize(qdd.data());
     benchmark::ClobberMemory();
   }
@@ -237,9 +238,9 @@ bool check_model() {
     M::sympy_params(s.q.data(), s.qd.data(), s.u.data(), got);
     expect("SymPy q'' (parameters as arguments)", got, ref, n, 1e-9, worst_qdd, i);
     Eigen::VectorXd qdd(n);
-    chain<M>().forward_dynamics(s.q, s.qd, s.u, qdd);
+    qdd = chain<M>().forward_dynamics(s.q, s.qd, s.u);
     expect("RigidBodyModel CRBA", qdd.data(), ref, n, 1e-9, worst_qdd, i);
-    chain<M>().forward_dynamics_aba(s.q, s.qd, s.u, qdd);
+    qdd = chain<M>().forward_dynamics_aba(s.q, s.qd, s.u);
     expect("RigidBodyModel ABA", qdd.data(), ref, n, 1e-9, worst_qdd, i);
 
     double f0[nx], A0[nx * nx], B0[nx], f1[nx], A1[nx * nx], B1[nx];

@@ -6,7 +6,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh" > "$root/build-demo.log" 2>&1 || { tail -40 "$root/build-demo.log"; exit 1; }
-furuta="${FURUTA_BUILD_DIR:-$root/build}/modeler/cli/furuta"
+furuta="${FURUTA_BUILD_DIR:-$root/build}/tools/cli/furuta"
 spec="$root/examples/furuta_single.yaml"
 out="$root/out/furuta_single"
 echo "== furuta inspect examples/furuta_single.yaml"

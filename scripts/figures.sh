@@ -3,7 +3,7 @@
 # Usage: scripts/figures.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-furuta="${1:-$root/build}/modeler/cli/furuta"
+furuta="${1:-$root/build}/tools/cli/furuta"
 out="$root/docs/figures"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -133,7 +133,7 @@ cmd_icount() {
 }
 
 cmd_all() {
-  local furuta=${1:-$root/build/modeler/cli/furuta}
+  local furuta=${1:-$root/build/tools/cli/furuta}
   [[ -x $furuta ]] || die "$furuta not found: build the furuta target first (or pass its path)"
   local build=$root/build-arm
   "$furuta" generate "$root/examples/furuta_single.yaml" --controller -o "$build/generated" -q

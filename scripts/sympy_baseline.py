@@ -327,7 +327,7 @@ def random_states(n, count, seed):
 
 def find_furuta(given):
     candidates = [given] if given else [
-        os.path.join(ROOT, d, "modeler", "cli", "furuta")
+        os.path.join(ROOT, d, "tools", "cli", "furuta")
         for d in ("build-bench", "build", "build-release")] + [shutil.which("furuta")]
     for c in candidates:
         if c and os.path.isfile(c) and os.access(c, os.X_OK):

@@ -119,7 +119,8 @@ TEST(GeneratedModels, Chain5MassMatrixIsSymmetricPositiveDefinite) {
 }
 
 TEST(GeneratedModels, Chain5AgreesWithNewtonEulerOfItsSpec) {
-  furuta::RigidBodyModel reference(furuta::to_dh_table(furuta::load_spec(FURUTA_CHAIN5_SPEC)));
+  const furuta::RigidBodyModel reference(furuta::to_dh_table(furuta::load_spec(FURUTA_CHAIN5_SPEC)));
+  furuta::RigidBodyData data(reference);
   ASSERT_EQ(reference.num_joints(), furuta_chain5::kNumJoints);
   ASSERT_EQ(reference.num_inputs(), furuta_chain5::kNumInputs);
   const furuta_chain5::Parameters p;
@@ -134,7 +135,7 @@ TEST(GeneratedModels, Chain5AgreesWithNewtonEulerOfItsSpec) {
 
     double xdot[12], xdot_ref[12];
     furuta_chain5::dynamics(x.data(), &u, p, xdot);
-    reference.state_derivative(x.data(), &u, xdot_ref);
+    reference.state_derivative(data, x.data(), &u, xdot_ref);
     for (int i = 0; i < 12; ++i)
       EXPECT_NEAR(xdot[i], xdot_ref[i], 1e-8 * (1.0 + std::abs(xdot_ref[i]))) << "xdot[" << i << "]";
   }

@@ -71,18 +71,19 @@ Quantities from_compiled(const CompiledFunctions& f, const VectorXd& q, const Ve
   return r;
 }
 
-Quantities from_reference(RigidBodyModel& rb, const VectorXd& q, const VectorXd& qd,
+Quantities from_reference(const RigidBodyModel& rb, const VectorXd& q, const VectorXd& qd,
                           const VectorXd& u) {
   const int n = static_cast<int>(q.size());
   Quantities r;
   r.H.resize(n, n), r.h.resize(n), r.g.resize(n), r.Q.resize(n), r.qdd.resize(n);
-  rb.mass_matrix(q, r.H);
-  rb.bias(q, qd, r.h);
-  rb.gravity(q, r.g);
+  RigidBodyData d(rb);
+  rb.mass_matrix(d, q, r.H);
+  rb.bias(d, q, qd, r.h);
+  rb.gravity(d, q, r.g);
   rb.generalized_forces(qd, u, r.Q);
-  rb.forward_dynamics_aba(q, qd, u, r.qdd);
-  r.T = rb.kinetic_energy(q, qd);
-  r.U = rb.potential_energy(q);
+  rb.forward_dynamics_aba(d, q, qd, u, r.qdd);
+  r.T = rb.kinetic_energy(d, q, qd);
+  r.U = rb.potential_energy(d, q);
   return r;
 }
 

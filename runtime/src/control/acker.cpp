@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 #include "furuta/runtime/control/controllability.hpp"
 #include "furuta/runtime/control/place.hpp"
 #include "detail/pole_detail.hpp"
@@ -16,14 +16,14 @@ namespace furuta {
 
 using Eigen::MatrixXd;
 
-MatrixXd acker(const MatrixXd& A, const MatrixXd& B,
+MatrixXd acker(const ConstMatrixRef& A, const ConstMatrixRef& B,
                const std::vector<std::complex<double>>& poles) {
-  control_detail::require_square("acker", "A", A);
+  detail::require_square("acker", "A", A);
   const Eigen::Index n = A.rows();
   if (n < 1) throw std::invalid_argument("acker: A must have at least one state");
-  control_detail::require_size("acker", "B", B, n, 1);
-  control_detail::require_finite("acker", "A", A);
-  control_detail::require_finite("acker", "B", B);
+  detail::require_size("acker", "B", B, n, 1);
+  detail::require_finite("acker", "A", A);
+  detail::require_finite("acker", "B", B);
   const std::vector<std::complex<double>> p = pole_detail::normalize_poles("acker", poles, n);
 
   // 𝒞 = [B AB … Aⁿ⁻¹B] must be invertible.
@@ -33,7 +33,7 @@ MatrixXd acker(const MatrixXd& A, const MatrixXd& B,
     throw std::invalid_argument(
         "acker: (A, B) is not controllable: [B AB … Aⁿ⁻¹B] has numerical rank " +
         std::to_string(rank.rank) + " < " + std::to_string(n) + " (σ_min/σ_max = " +
-        control_detail::num(rank.singular_values(n - 1) / rank.singular_values(0)) + ")");
+        detail::num(rank.singular_values(n - 1) / rank.singular_values(0)) + ")");
 
   // p(s) = Π (s − pᵢ) = sⁿ + c_{n−1}sⁿ⁻¹ + … + c₀, coefficients c_k (real: p is closed under
   // conjugation).

@@ -7,24 +7,24 @@
 #include <stdexcept>
 #include <string>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 #include "furuta/runtime/numerics/expm.hpp"
 
 namespace furuta {
 
-using control_detail::num;
+using detail::num;
 
-Discretization c2d(const Eigen::MatrixXd& F, const Eigen::MatrixXd& G, double T) {
+Discretization c2d(const ConstMatrixRef& F, const ConstMatrixRef& G, double T) {
   const Eigen::Index n = F.rows();
-  control_detail::require_square("c2d", "F", F);
+  detail::require_square("c2d", "F", F);
   if (G.rows() != n)
     throw std::invalid_argument("c2d: G must have " + std::to_string(n) +
-                                " rows (those of F), got " + control_detail::dims(G));
+                                " rows (those of F), got " + detail::dims(G));
   if (!(std::isfinite(T) && T > 0.0))
     throw std::invalid_argument("c2d: the sample period T must be finite and > 0, got " +
                                 num(T));
-  control_detail::require_finite("c2d", "F", F);
-  control_detail::require_finite("c2d", "G", G);
+  detail::require_finite("c2d", "F", F);
+  detail::require_finite("c2d", "G", G);
 
   // M = [F I; 0 0] T  (2n×2n).
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(2 * n, 2 * n);

@@ -14,16 +14,15 @@
 #include <stdexcept>
 #include <string>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 #include "detail/riccati_detail.hpp"
 
 namespace furuta {
 namespace {
 
-using control_detail::num;
+using detail::num;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-using riccati_detail::symmetric_part;
 
 // Res(X) = AᵀX + XA − XGX + Q and its relative size, evaluated in long double (64-bit
 // significand on x86-64) so that the rounding of the evaluation does not mask the residual of
@@ -35,8 +34,8 @@ struct Residual {
 
 using MatrixXld = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
 
-Residual care_terms(const MatrixXd& A0, const MatrixXd& B0, const MatrixXd& Q0,
-                    const MatrixXd& R0, const MatrixXd& X0) {
+Residual care_terms(const ConstMatrixRef& A0, const ConstMatrixRef& B0, const ConstMatrixRef& Q0,
+                    const ConstMatrixRef& R0, const ConstMatrixRef& X0) {
   const MatrixXld A = A0.cast<long double>(), B = B0.cast<long double>();
   const MatrixXld Q = Q0.cast<long double>(), X = X0.cast<long double>();
   const MatrixXld R = (0.5L * (R0 + R0.transpose()).cast<long double>()).eval();
@@ -54,25 +53,26 @@ Residual care_terms(const MatrixXd& A0, const MatrixXd& B0, const MatrixXd& Q0,
   return r;
 }
 
-double max_real_part(const MatrixXd& M) {
+double max_real_part(const ConstMatrixRef& M) {
   return Eigen::EigenSolver<MatrixXd>(M, false).eigenvalues().real().maxCoeff();
 }
 
 }  // namespace
 
-double care_residual(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
-                     const MatrixXd& X) {
+double care_residual(const ConstMatrixRef& A, const ConstMatrixRef& B, const ConstMatrixRef& Q,
+                     const ConstMatrixRef& R, const ConstMatrixRef& X) {
   riccati_detail::check_residual_arguments("care_residual", A, B, Q, R, X);
-  if (Eigen::LLT<MatrixXd>(symmetric_part(R)).info() != Eigen::Success)
+  if (Eigen::LLT<MatrixXd>(detail::symmetrized(R)).info() != Eigen::Success)
     throw std::invalid_argument("care_residual: R must be symmetric positive definite");
   return care_terms(A, B, Q, R, X).relative;
 }
 
-RiccatiSolution solve_care(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q,
-                           const MatrixXd& R, const RiccatiOptions& options) {
+RiccatiSolution solve_care(const ConstMatrixRef& A, const ConstMatrixRef& B,
+                           const ConstMatrixRef& Q, const ConstMatrixRef& R,
+                           const RiccatiOptions& options) {
   riccati_detail::check_arguments("solve_care", riccati_detail::Time::Continuous, A, B, Q, R);
   const Eigen::Index n = A.rows();
-  const MatrixXd Qs = symmetric_part(Q);
+  const MatrixXd Qs = detail::symmetrized(Q);
   const MatrixXd G = riccati_detail::gain_matrix(B, R);
 
   // Balancing D = diag(d): Ã = D⁻¹AD, G̃ = D⁻¹GD⁻¹, Q̃ = DQD.
@@ -128,7 +128,7 @@ RiccatiSolution solve_care(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
   rhs << Z.topLeftCorner(n, n) + MatrixXd::Identity(n, n), Z.bottomLeftCorner(n, n);
   const MatrixXd Xs = lhs.colPivHouseholderQr().solve(-rhs);
   // X = D⁻¹ X̃ D⁻¹.
-  sol.X = symmetric_part(dinv.asDiagonal() * Xs * dinv.asDiagonal());
+  sol.X = detail::symmetrized(dinv.asDiagonal() * Xs * dinv.asDiagonal());
   if (!sol.X.allFinite())
     throw std::runtime_error("solve_care: the stable subspace of the Hamiltonian is not a "
                              "graph [I; X] (no stabilising solution)");
@@ -146,7 +146,7 @@ RiccatiSolution solve_care(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
     if (res.relative <= std::numeric_limits<double>::epsilon()) break;
     const MatrixXd Ac = A - G * sol.X;
     const MatrixXd X_new =
-        symmetric_part(sol.X + riccati_detail::solve_lyapunov(Ac, -res.Res));
+        detail::symmetrized(sol.X + riccati_detail::solve_lyapunov(Ac, -res.Res));
     if (!X_new.allFinite()) break;
     const Residual res_new = care_terms(A, B, Qs, R, X_new);
     if (!(res_new.relative < res.relative)) break;

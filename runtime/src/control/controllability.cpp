@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 
 namespace furuta {
 namespace {
@@ -16,15 +16,15 @@ namespace {
 using Eigen::MatrixXcd;
 using Eigen::MatrixXd;
 
-void check_pair(const char* who, const MatrixXd& A, const MatrixXd& B, bool B_right) {
-  control_detail::require_square(who, "A", A);
+void check_pair(const char* who, const ConstMatrixRef& A, const ConstMatrixRef& B, bool B_right) {
+  detail::require_square(who, "A", A);
   const Eigen::Index n = A.rows();
   if (B_right && B.rows() != n)
     throw std::invalid_argument(std::string(who) + ": B must have " + std::to_string(n) +
-                                " rows (those of A), got " + control_detail::dims(B));
+                                " rows (those of A), got " + detail::dims(B));
   if (!B_right && B.cols() != n)
     throw std::invalid_argument(std::string(who) + ": C must have " + std::to_string(n) +
-                                " columns (those of A), got " + control_detail::dims(B));
+                                " columns (those of A), got " + detail::dims(B));
 }
 
 // σ_min of a complex matrix with n = min(rows, cols) singular values: the n-th.
@@ -35,7 +35,7 @@ double sigma_min(const MatrixXcd& M) {
 
 // PBH for (A, B): M(λ) = [λI − A, B]. The observability test calls it with (Aᵀ, Cᵀ), since
 // σ([λI − A; C]) = σ([λI − Aᵀ, Cᵀ]) and eig(Aᵀ) = eig(A).
-std::vector<PbhMode> pbh(const MatrixXd& A, const MatrixXd& B, double tolerance) {
+std::vector<PbhMode> pbh(const ConstMatrixRef& A, const ConstMatrixRef& B, double tolerance) {
   const Eigen::Index n = A.rows(), m = B.cols();
   std::vector<PbhMode> modes;
   if (n == 0) return modes;
@@ -62,7 +62,7 @@ std::vector<PbhMode> pbh(const MatrixXd& A, const MatrixXd& B, double tolerance)
 
 }  // namespace
 
-MatrixXd controllability_matrix(const MatrixXd& A, const MatrixXd& B) {
+MatrixXd controllability_matrix(const ConstMatrixRef& A, const ConstMatrixRef& B) {
   check_pair("controllability_matrix", A, B, true);
   const Eigen::Index n = A.rows(), m = B.cols();
   MatrixXd C(n, n * m);
@@ -73,14 +73,14 @@ MatrixXd controllability_matrix(const MatrixXd& A, const MatrixXd& B) {
   return C;
 }
 
-MatrixXd observability_matrix(const MatrixXd& A, const MatrixXd& C) {
+MatrixXd observability_matrix(const ConstMatrixRef& A, const ConstMatrixRef& C) {
   check_pair("observability_matrix", A, C, false);
   // 𝒪(A, C) = 𝒞(Aᵀ, Cᵀ)ᵀ.
   return controllability_matrix(A.transpose(), C.transpose()).transpose();
 }
 
-NumericalRank numerical_rank(const MatrixXd& M, double tolerance) {
-  control_detail::require_finite("numerical_rank", "M", M);
+NumericalRank numerical_rank(const ConstMatrixRef& M, double tolerance) {
+  detail::require_finite("numerical_rank", "M", M);
   NumericalRank r;
   r.singular_values = Eigen::JacobiSVD<MatrixXd>(M).singularValues();
   const double sigma_max = r.singular_values.size() > 0 ? r.singular_values(0) : 0.0;
@@ -92,18 +92,19 @@ NumericalRank numerical_rank(const MatrixXd& M, double tolerance) {
   return r;
 }
 
-std::vector<PbhMode> pbh_controllability(const MatrixXd& A, const MatrixXd& B,
+std::vector<PbhMode> pbh_controllability(const ConstMatrixRef& A, const ConstMatrixRef& B,
                                          double tolerance) {
   check_pair("pbh_controllability", A, B, true);
-  control_detail::require_finite("pbh_controllability", "A", A);
-  control_detail::require_finite("pbh_controllability", "B", B);
+  detail::require_finite("pbh_controllability", "A", A);
+  detail::require_finite("pbh_controllability", "B", B);
   return pbh(A, B, tolerance);
 }
 
-std::vector<PbhMode> pbh_observability(const MatrixXd& A, const MatrixXd& C, double tolerance) {
+std::vector<PbhMode> pbh_observability(const ConstMatrixRef& A, const ConstMatrixRef& C,
+                                       double tolerance) {
   check_pair("pbh_observability", A, C, false);
-  control_detail::require_finite("pbh_observability", "A", A);
-  control_detail::require_finite("pbh_observability", "C", C);
+  detail::require_finite("pbh_observability", "A", A);
+  detail::require_finite("pbh_observability", "C", C);
   return pbh(A.transpose(), C.transpose(), tolerance);
 }
 

@@ -32,7 +32,7 @@ void StateFeedbackLaw::validate(int nx) const {
     fail(kWhere, "torque_limit must be finite and >= 0, got " + std::to_string(torque_limit));
 }
 
-Eigen::VectorXd StateFeedbackLaw::operator()(const Eigen::VectorXd& x) const {
+Eigen::VectorXd StateFeedbackLaw::operator()(const ConstVectorRef& x) const {
   validate(static_cast<int>(x.size()));
   // u = u_ff − K (x − x_d)
   Eigen::VectorXd u = x_d.size() ? Eigen::VectorXd(-K * (x - x_d)) : Eigen::VectorXd(-K * x);
@@ -43,8 +43,8 @@ Eigen::VectorXd StateFeedbackLaw::operator()(const Eigen::VectorXd& x) const {
   return u;
 }
 
-StateFeedbackLaw tracking_law(const Eigen::MatrixXd& K, const Eigen::MatrixXd& Phi,
-                              const Eigen::MatrixXd& Gamma, const Eigen::VectorXd& x_d,
+StateFeedbackLaw tracking_law(const ConstMatrixRef& K, const ConstMatrixRef& Phi,
+                              const ConstMatrixRef& Gamma, const ConstVectorRef& x_d,
                               double torque_limit) {
   if (Phi.rows() != Phi.cols() || Gamma.rows() != Phi.rows() || x_d.size() != Phi.rows() ||
       K.rows() != Gamma.cols())

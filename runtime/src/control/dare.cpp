@@ -13,17 +13,16 @@
 #include <stdexcept>
 #include <string>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 #include "furuta/runtime/estimation/estimators.hpp"
 #include "detail/riccati_detail.hpp"
 
 namespace furuta {
 namespace {
 
-using control_detail::num;
+using detail::num;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-using riccati_detail::symmetric_part;
 
 // The DARE residual matrix Res(X) = Q + AᵀXA − X − AᵀXB(R + BᵀXB)⁻¹BᵀXA, the relative
 // residual, and the gain K = (R + BᵀXB)⁻¹BᵀXA used by Newton's step. Evaluated in long double
@@ -37,8 +36,8 @@ struct Residual {
 
 using MatrixXld = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
 
-Residual dare_terms(const MatrixXd& A0, const MatrixXd& B0, const MatrixXd& Q0,
-                    const MatrixXd& R0, const MatrixXd& X0) {
+Residual dare_terms(const ConstMatrixRef& A0, const ConstMatrixRef& B0, const ConstMatrixRef& Q0,
+                    const ConstMatrixRef& R0, const ConstMatrixRef& X0) {
   const MatrixXld A = A0.cast<long double>(), B = B0.cast<long double>();
   const MatrixXld Q = Q0.cast<long double>(), R = R0.cast<long double>();
   const MatrixXld X = X0.cast<long double>();
@@ -63,20 +62,21 @@ Residual dare_terms(const MatrixXd& A0, const MatrixXd& B0, const MatrixXd& Q0,
   return r;
 }
 
-double spectral_radius(const MatrixXd& M) {
+double spectral_radius(const ConstMatrixRef& M) {
   return Eigen::EigenSolver<MatrixXd>(M, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
 }  // namespace
 
-double dare_residual(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
-                     const MatrixXd& X) {
+double dare_residual(const ConstMatrixRef& A, const ConstMatrixRef& B, const ConstMatrixRef& Q,
+                     const ConstMatrixRef& R, const ConstMatrixRef& X) {
   riccati_detail::check_residual_arguments("dare_residual", A, B, Q, R, X);
   return dare_terms(A, B, Q, R, X).relative;
 }
 
-RiccatiSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q,
-                           const MatrixXd& R, const RiccatiOptions& options) {
+RiccatiSolution solve_dare(const ConstMatrixRef& A, const ConstMatrixRef& B,
+                           const ConstMatrixRef& Q, const ConstMatrixRef& R,
+                           const RiccatiOptions& options) {
   // Stabilisability is checked only when the solution fails (a stabilising X proves it).
   riccati_detail::check_arguments("solve_dare", riccati_detail::Time::Discrete, A, B, Q, R, false);
   auto fail = [&](const std::string& what) {
@@ -84,7 +84,7 @@ RiccatiSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
     throw std::runtime_error(what);
   };
   const Eigen::Index n = A.rows();
-  const MatrixXd Qs = symmetric_part(Q), Rs = symmetric_part(R);
+  const MatrixXd Qs = detail::symmetrized(Q), Rs = detail::symmetrized(R);
   const MatrixXd I = MatrixXd::Identity(n, n);
 
   // G = B R⁻¹ Bᵀ; balancing D = diag(d): Ã = D⁻¹AD, G̃ = D⁻¹GD⁻¹, Q̃ = DQD.
@@ -134,7 +134,7 @@ RiccatiSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
          std::to_string(options.max_iterations) + " steps (last relative change " + num(change) + ")");
 
   // X = D⁻¹ X̃ D⁻¹.
-  sol.X = symmetric_part(dinv.asDiagonal() * H_k * dinv.asDiagonal());
+  sol.X = detail::symmetrized(dinv.asDiagonal() * H_k * dinv.asDiagonal());
   Residual res = dare_terms(A, B, Qs, Rs, sol.X);
   double rho = spectral_radius(A - B * res.K);
   if (!(rho < 1.0))
@@ -146,7 +146,7 @@ RiccatiSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
   for (int s = 0; s < options.max_refinement_steps; ++s) {
     if (res.relative <= std::numeric_limits<double>::epsilon()) break;
     const MatrixXd Ac = A - B * res.K;
-    const MatrixXd X_new = symmetric_part(sol.X + riccati_detail::solve_stein(Ac, res.Res));
+    const MatrixXd X_new = detail::symmetrized(sol.X + riccati_detail::solve_stein(Ac, res.Res));
     if (!X_new.allFinite()) break;
     const Residual res_new = dare_terms(A, B, Qs, Rs, X_new);
     if (!(res_new.relative < res.relative)) break;

@@ -2,8 +2,8 @@
 
 namespace furuta {
 
-LinearModel::LinearModel(const DynamicsModel& model, const Eigen::VectorXd& x,
-                         const Eigen::VectorXd& u)
+LinearModel::LinearModel(const DynamicsModel& model, const ConstVectorRef& x,
+                         const ConstVectorRef& u)
     : model_(model), lin_(linearize(model, x, u)), f0_(model.f(x, u)) {}
 
 void LinearModel::dynamics(const double* x, const double* u, double* xdot) const {

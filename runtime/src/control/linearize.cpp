@@ -7,15 +7,15 @@
 #include <stdexcept>
 #include <vector>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 
 namespace furuta {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-void check_point(const char* who, const DynamicsModel& model, const Eigen::VectorXd& x,
-                 const Eigen::VectorXd& u) {
+void check_point(const char* who, const DynamicsModel& model, const ConstVectorRef& x,
+                 const ConstVectorRef& u) {
   if (x.size() != model.num_states())
     throw std::invalid_argument(std::string(who) + ": wrong argument size for x: expected " +
                                 std::to_string(model.num_states()) + ", got " +
@@ -43,22 +43,22 @@ std::vector<std::string> split_list(const std::string& s) {
 
 }  // namespace
 
-double equilibrium_residual(const DynamicsModel& model, const Eigen::VectorXd& x,
-                            const Eigen::VectorXd& u) {
+double equilibrium_residual(const DynamicsModel& model, const ConstVectorRef& x,
+                            const ConstVectorRef& u) {
   check_point("equilibrium_residual", model, x, u);
   // ‖f(x, u)‖∞.
   return model.f(x, u).cwiseAbs().maxCoeff();
 }
 
-Linearization linearize(const DynamicsModel& model, const Eigen::VectorXd& x,
-                        const Eigen::VectorXd& u, const LinearizeOptions& options) {
+Linearization linearize(const DynamicsModel& model, const ConstVectorRef& x,
+                        const ConstVectorRef& u, const LinearizeOptions& options) {
   check_point("linearize", model, x, u);
   if (options.require_equilibrium) {
     const double r = equilibrium_residual(model, x, u);
     if (!(r <= options.equilibrium_tolerance))
       throw std::invalid_argument("linearize: (x, u) of " + model.name() +
-                                  " is not an equilibrium: ‖f‖∞ = " + control_detail::num(r) +
-                                  " > " + control_detail::num(options.equilibrium_tolerance));
+                                  " is not an equilibrium: ‖f‖∞ = " + detail::num(r) + " > " +
+                                  detail::num(options.equilibrium_tolerance));
   }
   Linearization lin;
   lin.x = x;

@@ -6,22 +6,22 @@
 #include <limits>
 #include <stdexcept>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 #include "furuta/runtime/control/care.hpp"
 
 namespace furuta {
 
 using Eigen::MatrixXd;
 
-Eigen::VectorXcd eigenvalues(const MatrixXd& M) {
-  control_detail::require_square("eigenvalues", "M", M);
-  control_detail::require_finite("eigenvalues", "M", M);
+Eigen::VectorXcd eigenvalues(const ConstMatrixRef& M) {
+  detail::require_square("eigenvalues", "M", M);
+  detail::require_finite("eigenvalues", "M", M);
   if (M.size() == 0) return Eigen::VectorXcd(0);
   return Eigen::EigenSolver<MatrixXd>(M, false).eigenvalues();
 }
 
-LqrResult dlqr(const MatrixXd& Phi, const MatrixXd& Gamma, const MatrixXd& Q,
-               const MatrixXd& R, const RiccatiOptions& options) {
+LqrResult dlqr(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma, const ConstMatrixRef& Q,
+               const ConstMatrixRef& R, const RiccatiOptions& options) {
   // S: stabilising solution of the DARE (checks every argument).
   const RiccatiSolution sol = solve_dare(Phi, Gamma, Q, R, options);
   LqrResult r;
@@ -36,8 +36,8 @@ LqrResult dlqr(const MatrixXd& Phi, const MatrixXd& Gamma, const MatrixXd& Q,
   return r;
 }
 
-LqrResult lqr(const MatrixXd& F, const MatrixXd& G, const MatrixXd& Q, const MatrixXd& R,
-              const RiccatiOptions& options) {
+LqrResult lqr(const ConstMatrixRef& F, const ConstMatrixRef& G, const ConstMatrixRef& Q,
+              const ConstMatrixRef& R, const RiccatiOptions& options) {
   // S: stabilising solution of the CARE (checks every argument).
   const RiccatiSolution sol = solve_care(F, G, Q, R, options);
   LqrResult r;
@@ -51,12 +51,12 @@ LqrResult lqr(const MatrixXd& F, const MatrixXd& G, const MatrixXd& Q, const Mat
   return r;
 }
 
-Eigen::VectorXd tracking_feedforward(const MatrixXd& Phi, const MatrixXd& Gamma,
-                                     const Eigen::VectorXd& x_d) {
-  control_detail::require_square("tracking_feedforward", "Phi", Phi);
+Eigen::VectorXd tracking_feedforward(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma,
+                                     const ConstVectorRef& x_d) {
+  detail::require_square("tracking_feedforward", "Phi", Phi);
   const Eigen::Index n = Phi.rows();
-  control_detail::require_size("tracking_feedforward", "Gamma", Gamma, n, Gamma.cols());
-  control_detail::require_size("tracking_feedforward", "x_d", x_d, n, 1);
+  detail::require_size("tracking_feedforward", "Gamma", Gamma, n, Gamma.cols());
+  detail::require_size("tracking_feedforward", "x_d", x_d, n, 1);
   // u_ff = pinv(Γ)(I − Φ) x_d: the SVD's minimum-norm least-squares solve.
   const Eigen::VectorXd rhs = x_d - Phi * x_d;
   Eigen::JacobiSVD<MatrixXd> svd(Gamma, Eigen::ComputeThinU | Eigen::ComputeThinV);

@@ -19,14 +19,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 #include "furuta/runtime/control/controllability.hpp"
 #include "detail/pole_detail.hpp"
 
 namespace furuta {
 namespace {
 
-using control_detail::num;
+using detail::num;
 using Eigen::MatrixXcd;
 using Eigen::MatrixXd;
 using cd = std::complex<double>;
@@ -49,22 +49,23 @@ void orthogonalize_pair(Eigen::Ref<Eigen::VectorXd> u, Eigen::Ref<Eigen::VectorX
 
 // |det X| with every column scaled to unit norm: KNV's conditioning measure (0 when a
 // column vanishes).
-double normalized_det(const MatrixXd& X) {
+double normalized_det(const ConstMatrixRef& X) {
   const Eigen::RowVectorXd norms = X.colwise().norm();
   if (!(norms.minCoeff() > 0.0)) return 0.0;
   return std::abs((X * norms.cwiseInverse().asDiagonal()).determinant());
 }
 
 MatrixXd place_impl(const char* who, const char* inputs, const char* controllable,
-                    const MatrixXd& A, const MatrixXd& B, const std::vector<cd>& poles) {
-  control_detail::require_square(who, "A", A);
+                    const ConstMatrixRef& A, const ConstMatrixRef& B,
+                    const std::vector<cd>& poles) {
+  detail::require_square(who, "A", A);
   const Eigen::Index n = A.rows(), m = B.cols();
   if (n < 1) throw std::invalid_argument(std::string(who) + ": A must have at least one state");
   if (B.rows() != n || m < 1)
     throw std::invalid_argument(std::string(who) + ": expected an " + std::to_string(n) +
-                                "×m input matrix with m ≥ 1, got " + control_detail::dims(B));
-  control_detail::require_finite(who, "A", A);
-  control_detail::require_finite(who, "the input matrix", B);
+                                "×m input matrix with m ≥ 1, got " + detail::dims(B));
+  detail::require_finite(who, "A", A);
+  detail::require_finite(who, "the input matrix", B);
   if (numerical_rank(B).rank < m)
     throw std::invalid_argument(std::string(who) + ": the " + std::to_string(m) + " " +
                                 inputs + " are not independent (rank < " +
@@ -193,15 +194,16 @@ MatrixXd place_impl(const char* who, const char* inputs, const char* controllabl
 
 }  // namespace
 
-MatrixXd place(const MatrixXd& A, const MatrixXd& B, const std::vector<cd>& poles) {
+MatrixXd place(const ConstMatrixRef& A, const ConstMatrixRef& B, const std::vector<cd>& poles) {
   return place_impl("place", "inputs", "(A, B) is not controllable", A, B, poles);
 }
 
-MatrixXd observer_gain(const MatrixXd& A, const MatrixXd& C, const std::vector<cd>& poles) {
-  control_detail::require_square("observer_gain", "A", A);
+MatrixXd observer_gain(const ConstMatrixRef& A, const ConstMatrixRef& C,
+                       const std::vector<cd>& poles) {
+  detail::require_square("observer_gain", "A", A);
   if (C.cols() != A.rows())
     throw std::invalid_argument("observer_gain: C must have " + std::to_string(A.rows()) +
-                                " columns (those of A), got " + control_detail::dims(C));
+                                " columns (those of A), got " + detail::dims(C));
   // eig(A − LC) = eig(Aᵀ − CᵀLᵀ): L = place(Aᵀ, Cᵀ)ᵀ.
   return place_impl("observer_gain", "outputs", "(A, C) is not observable", A.transpose(),
                     C.transpose(), poles)

@@ -12,13 +12,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 #include "furuta/runtime/control/controllability.hpp"
 
 namespace furuta::riccati_detail {
 namespace {
 
-using control_detail::num;
+using detail::num;
 using Eigen::MatrixXcd;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -28,12 +28,12 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 std::string prefix(const char* who) { return std::string(who) + ": "; }
 
 // Eigenvalues of a symmetric matrix, ascending.
-VectorXd symmetric_eigenvalues(const MatrixXd& S) {
+VectorXd symmetric_eigenvalues(const ConstMatrixRef& S) {
   return Eigen::SelfAdjointEigenSolver<MatrixXd>(S, Eigen::EigenvaluesOnly).eigenvalues();
 }
 
 // Throws unless ‖M − Mᵀ‖_F ≤ 1e-10 ‖M‖_F.
-void require_symmetric(const char* who, const char* name, const MatrixXd& M,
+void require_symmetric(const char* who, const char* name, const ConstMatrixRef& M,
                        const char* what) {
   const double asym = (M - M.transpose()).norm(), size = M.norm();
   if (asym > 1e-10 * size)
@@ -44,24 +44,21 @@ void require_symmetric(const char* who, const char* name, const MatrixXd& M,
 
 }  // namespace
 
-MatrixXd symmetric_part(const MatrixXd& M) { return 0.5 * (M + M.transpose()); }
-
-double min_eigenvalue(const MatrixXd& M) {
+double min_eigenvalue(const ConstMatrixRef& M) {
   if (M.size() == 0) return 0.0;
-  return symmetric_eigenvalues(symmetric_part(M))(0);
+  return symmetric_eigenvalues(detail::symmetrized(M))(0);
 }
 
-void check_arguments(const char* who, Time time, const MatrixXd& A, const MatrixXd& B,
-                     const MatrixXd& Q, const MatrixXd& R, bool stabilisability) {
-  using control_detail::require_finite;
-  using control_detail::require_size;
-  control_detail::require_square(who, "A", A);
+void check_arguments(const char* who, Time time, const ConstMatrixRef& A, const ConstMatrixRef& B,
+                     const ConstMatrixRef& Q, const ConstMatrixRef& R, bool stabilisability) {
+  using detail::require_finite;
+  using detail::require_size;
+  detail::require_square(who, "A", A);
   const Eigen::Index n = A.rows(), m = B.cols();
   if (n < 1) throw std::invalid_argument(prefix(who) + "A must have at least one state");
   if (B.rows() != n || m < 1)
     throw std::invalid_argument(prefix(who) + "B must be " + std::to_string(n) +
-                                "×m with m ≥ 1 (n = rows of A), got " +
-                                control_detail::dims(B));
+                                "×m with m ≥ 1 (n = rows of A), got " + detail::dims(B));
   require_size(who, "Q", Q, n, n);
   require_size(who, "R", R, m, m);
   require_finite(who, "A", A);
@@ -71,7 +68,7 @@ void check_arguments(const char* who, Time time, const MatrixXd& A, const Matrix
 
   // R = Rᵀ ≻ 0, numerically invertible: λ_min(R) > m ε λ_max(R).
   require_symmetric(who, "R", R, "positive definite");
-  const VectorXd r = symmetric_eigenvalues(symmetric_part(R));
+  const VectorXd r = symmetric_eigenvalues(detail::symmetrized(R));
   if (!(r(0) > static_cast<double>(m) * kEps * r(m - 1)) || r(m - 1) <= 0.0)
     throw std::invalid_argument(prefix(who) +
                                 "R must be symmetric positive definite: its smallest "
@@ -80,7 +77,7 @@ void check_arguments(const char* who, Time time, const MatrixXd& A, const Matrix
 
   // Q = Qᵀ ⪰ 0: λ_min(Q) ≥ −1e-12 ‖Q‖₂.
   require_symmetric(who, "Q", Q, "positive semi-definite");
-  const VectorXd q = symmetric_eigenvalues(symmetric_part(Q));
+  const VectorXd q = symmetric_eigenvalues(detail::symmetrized(Q));
   const double q_norm = std::max(std::abs(q(0)), std::abs(q(n - 1)));
   if (q(0) < -1e-12 * q_norm)
     throw std::invalid_argument(prefix(who) +
@@ -91,7 +88,8 @@ void check_arguments(const char* who, Time time, const MatrixXd& A, const Matrix
   if (stabilisability) check_stabilisable(who, time, A, B);
 }
 
-void check_stabilisable(const char* who, Time time, const MatrixXd& A, const MatrixXd& B) {
+void check_stabilisable(const char* who, Time time, const ConstMatrixRef& A,
+                        const ConstMatrixRef& B) {
   // Stabilisable: the PBH test passes for every mode that is not asymptotically stable.
   for (const PbhMode& mode : pbh_controllability(A, B)) {
     const std::complex<double> l = mode.eigenvalue;
@@ -108,24 +106,26 @@ void check_stabilisable(const char* who, Time time, const MatrixXd& A, const Mat
   }
 }
 
-void check_residual_arguments(const char* who, const MatrixXd& A, const MatrixXd& B,
-                              const MatrixXd& Q, const MatrixXd& R, const MatrixXd& X) {
-  control_detail::require_square(who, "A", A);
+void check_residual_arguments(const char* who, const ConstMatrixRef& A, const ConstMatrixRef& B,
+                              const ConstMatrixRef& Q, const ConstMatrixRef& R,
+                              const ConstMatrixRef& X) {
+  detail::require_square(who, "A", A);
   const Eigen::Index n = A.rows();
-  control_detail::require_size(who, "B", B, n, B.cols());
-  control_detail::require_size(who, "Q", Q, n, n);
-  control_detail::require_size(who, "R", R, B.cols(), B.cols());
-  control_detail::require_size(who, "X", X, n, n);
+  detail::require_size(who, "B", B, n, B.cols());
+  detail::require_size(who, "Q", Q, n, n);
+  detail::require_size(who, "R", R, B.cols(), B.cols());
+  detail::require_size(who, "X", X, n, n);
 }
 
-MatrixXd gain_matrix(const MatrixXd& B, const MatrixXd& R) {
+MatrixXd gain_matrix(const ConstMatrixRef& B, const ConstMatrixRef& R) {
   // G = B R⁻¹ Bᵀ through the Cholesky factor R = L Lᵀ: G = (L⁻¹Bᵀ)ᵀ (L⁻¹Bᵀ).
-  const Eigen::LLT<MatrixXd> llt(symmetric_part(R));
+  const Eigen::LLT<MatrixXd> llt(detail::symmetrized(R));
   const MatrixXd LinvBt = llt.matrixL().solve(B.transpose());
   return LinvBt.transpose() * LinvBt;
 }
 
-VectorXd symplectic_balance(const MatrixXd& A, const MatrixXd& G, const MatrixXd& Q) {
+VectorXd symplectic_balance(const ConstMatrixRef& A, const ConstMatrixRef& G,
+                            const ConstMatrixRef& Q) {
   const Eigen::Index n = A.rows();
   VectorXd d = VectorXd::Ones(n);
   // Working copies of |Ã|, |G̃|, |Q̃|; scaling d_i by f divides row i of Ã and G̃ by f and
@@ -155,7 +155,7 @@ VectorXd symplectic_balance(const MatrixXd& A, const MatrixXd& G, const MatrixXd
   return d;
 }
 
-MatrixXd solve_stein(const MatrixXd& A, const MatrixXd& W) {
+MatrixXd solve_stein(const ConstMatrixRef& A, const ConstMatrixRef& W) {
   const Eigen::Index n = A.rows();
   // A = U T U*, so Aᵀ = U T* U* and, with Y = U* X U, C = U* W U:  Y − T* Y T = C.
   const Eigen::ComplexSchur<MatrixXcd> schur(A.cast<std::complex<double>>());
@@ -173,10 +173,10 @@ MatrixXd solve_stein(const MatrixXd& A, const MatrixXd& W) {
     Y.col(j) = L.triangularView<Eigen::Lower>().solve(rhs);
   }
   // X = U Y U*.
-  return symmetric_part((U * Y * U.adjoint()).real());
+  return detail::symmetrized((U * Y * U.adjoint()).real());
 }
 
-MatrixXd solve_lyapunov(const MatrixXd& A, const MatrixXd& W) {
+MatrixXd solve_lyapunov(const ConstMatrixRef& A, const ConstMatrixRef& W) {
   const Eigen::Index n = A.rows();
   // A = U T U*: AᵀX + XA = W becomes T* Y + Y T = C with Y = U* X U, C = U* W U.
   const Eigen::ComplexSchur<MatrixXcd> schur(A.cast<std::complex<double>>());
@@ -193,7 +193,7 @@ MatrixXd solve_lyapunov(const MatrixXd& A, const MatrixXd& W) {
     L.diagonal().array() += T(j, j);
     Y.col(j) = L.triangularView<Eigen::Lower>().solve(rhs);
   }
-  return symmetric_part((U * Y * U.adjoint()).real());
+  return detail::symmetrized((U * Y * U.adjoint()).real());
 }
 
 }  // namespace furuta::riccati_detail

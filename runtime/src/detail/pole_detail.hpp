@@ -3,6 +3,8 @@
 
 #include <Eigen/Dense>
 
+#include "furuta/runtime/numerics/eigen_ref.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -10,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 
 namespace furuta::pole_detail {
 
@@ -21,7 +23,7 @@ inline double pole_tolerance(std::complex<double> p) { return 1e-8 * std::max(1.
 /// negligible imaginary parts set to 0 and each conjugate partner exactly p̄.
 inline std::vector<std::complex<double>> normalize_poles(
     const char* who, const std::vector<std::complex<double>>& poles, Eigen::Index n) {
-  using control_detail::num;
+  using detail::num;
   if (static_cast<Eigen::Index>(poles.size()) != n)
     throw std::invalid_argument(std::string(who) + ": expected " + std::to_string(n) +
                                 " poles (one per state), got " + std::to_string(poles.size()));

@@ -123,22 +123,26 @@ RigidBodyModel::RigidBodyModel(const DhTable& chain) : chain_(chain) {
         mass * Matrix3d::Identity();
     inertia_[static_cast<std::size_t>(k)] += I;
   }
+}
 
-  E_.assign(n, Matrix3d::Identity());
-  r_.assign(n, Vector3d::Zero());
-  v_.assign(n, Vector6d::Zero());
-  a_ = f_ = c_ = pA_ = U_ = v_;
-  IA_.assign(n, Matrix6d::Zero());
-  D_.assign(n, 0.0);
-  uA_.assign(n, 0.0);
-  H_ = Eigen::MatrixXd::Zero(n_, n_);
-  rhs_ = Q_ = qws_ = qdws_ = qddws_ = Eigen::VectorXd::Zero(n_);
-  uws_ = Eigen::VectorXd::Zero(m);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(n_);
-  kin_.frames.assign(chain_.rows.size() + 1, Matrix4d::Identity());
-  kin_.joint_origins.setZero(3, n_);
-  kin_.joint_axes.setZero(3, n_);
-  kin_.coms.setZero(3, num_rows());
+RigidBodyData::RigidBodyData(const RigidBodyModel& model) {
+  const auto n = static_cast<std::size_t>(model.num_joints());
+  const Eigen::Index nq = model.num_joints();
+  E.assign(n, Matrix3d::Identity());
+  r.assign(n, Vector3d::Zero());
+  v.assign(n, Vector6d::Zero());
+  a = f = c = pA = U = v;
+  IA.assign(n, Matrix6d::Zero());
+  D.assign(n, 0.0);
+  uA.assign(n, 0.0);
+  H = Eigen::MatrixXd::Zero(nq, nq);
+  rhs = Q = qws = qdws = qddws = Eigen::VectorXd::Zero(nq);
+  uws = Eigen::VectorXd::Zero(model.num_inputs());
+  llt = Eigen::LLT<Eigen::MatrixXd>(nq);
+  kin.frames.assign(static_cast<std::size_t>(model.num_rows()) + 1, Eigen::Matrix4d::Identity());
+  kin.joint_origins.setZero(3, nq);
+  kin.joint_axes.setZero(3, nq);
+  kin.coms.setZero(3, model.num_rows());
 }
 
 void RigidBodyModel::check(const char* fn, Eigen::Index got, Eigen::Index want) const {
@@ -147,17 +151,17 @@ void RigidBodyModel::check(const char* fn, Eigen::Index got, Eigen::Index want) 
                                 std::to_string(got) + ", expected " + std::to_string(want));
 }
 
-void RigidBodyModel::update_transforms(const ConstVecRef& q) {
+void RigidBodyModel::update_transforms(RigidBodyData& d, const ConstVecRef& q) const {
   for (std::size_t k = 0; k < static_cast<std::size_t>(n_); ++k) {
     const double t = q(static_cast<Eigen::Index>(k)) +
                      chain_.rows[static_cast<std::size_t>(joint_row_[k])].theta;
     const double c = std::cos(t), s = std::sin(t);
     // E = Rz(θ)ᵀ · R_Cᵀ: rotation taking J_{k−1} coordinates to J_k coordinates.
     const Matrix3d& Ct = Ct_[k];
-    E_[k].row(0) = c * Ct.row(0) + s * Ct.row(1);
-    E_[k].row(1) = -s * Ct.row(0) + c * Ct.row(1);
-    E_[k].row(2) = Ct.row(2);
-    r_[k] = cp_[k];
+    d.E[k].row(0) = c * Ct.row(0) + s * Ct.row(1);
+    d.E[k].row(1) = -s * Ct.row(0) + c * Ct.row(1);
+    d.E[k].row(2) = Ct.row(2);
+    d.r[k] = cp_[k];
   }
 }
 
@@ -197,62 +201,68 @@ ChainKinematics RigidBodyModel::forward_kinematics(const Eigen::VectorXd& q) con
   return out;
 }
 
-void RigidBodyModel::mass_matrix(const ConstVecRef& q, MatRef H) {
+void RigidBodyModel::mass_matrix(RigidBodyData& d, const ConstVecRef& q, MatRef H) const {
   check("mass_matrix(q)", q.size(), n_);
   check("mass_matrix(H rows)", H.rows(), n_);
   check("mass_matrix(H cols)", H.cols(), n_);
-  update_transforms(q);
-  crba(H);
+  update_transforms(d, q);
+  crba(d, H);
 }
 
-Eigen::MatrixXd RigidBodyModel::mass_matrix(const Eigen::VectorXd& q) {
+Eigen::MatrixXd RigidBodyModel::mass_matrix(const Eigen::VectorXd& q) const {
+  RigidBodyData d(*this);
   Eigen::MatrixXd H(n_, n_);
-  mass_matrix(q, H);
+  mass_matrix(d, q, H);
   return H;
 }
 
-void RigidBodyModel::inverse_dynamics(const ConstVecRef& q, const ConstVecRef& qd,
-                                      const ConstVecRef& qdd, bool with_gravity, VecRef tau) {
+void RigidBodyModel::inverse_dynamics(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,
+                                      const ConstVecRef& qdd, bool with_gravity, VecRef tau) const {
   check("inverse_dynamics(q)", q.size(), n_);
   check("inverse_dynamics(qd)", qd.size(), n_);
   check("inverse_dynamics(qdd)", qdd.size(), n_);
   check("inverse_dynamics(tau)", tau.size(), n_);
-  update_transforms(q);
-  rnea(qd.data(), qdd.data(), with_gravity, tau.data());
+  update_transforms(d, q);
+  rnea(d, qd.data(), qdd.data(), with_gravity, tau.data());
 }
 
 Eigen::VectorXd RigidBodyModel::inverse_dynamics(const Eigen::VectorXd& q,
                                                  const Eigen::VectorXd& qd,
-                                                 const Eigen::VectorXd& qdd, bool with_gravity) {
+                                                 const Eigen::VectorXd& qdd,
+                                                 bool with_gravity) const {
+  RigidBodyData d(*this);
   Eigen::VectorXd tau(n_);
-  inverse_dynamics(q, qd, qdd, with_gravity, tau);
+  inverse_dynamics(d, q, qd, qdd, with_gravity, tau);
   return tau;
 }
 
-void RigidBodyModel::bias(const ConstVecRef& q, const ConstVecRef& qd, VecRef h) {
+void RigidBodyModel::bias(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,
+                          VecRef h) const {
   check("bias(q)", q.size(), n_);
   check("bias(qd)", qd.size(), n_);
   check("bias(h)", h.size(), n_);
-  update_transforms(q);
-  rnea(qd.data(), nullptr, false, h.data());
+  update_transforms(d, q);
+  rnea(d, qd.data(), nullptr, false, h.data());
 }
 
-Eigen::VectorXd RigidBodyModel::bias(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+Eigen::VectorXd RigidBodyModel::bias(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  RigidBodyData d(*this);
   Eigen::VectorXd h(n_);
-  bias(q, qd, h);
+  bias(d, q, qd, h);
   return h;
 }
 
-void RigidBodyModel::gravity(const ConstVecRef& q, VecRef g) {
+void RigidBodyModel::gravity(RigidBodyData& d, const ConstVecRef& q, VecRef g) const {
   check("gravity(q)", q.size(), n_);
   check("gravity(g)", g.size(), n_);
-  update_transforms(q);
-  rnea(nullptr, nullptr, true, g.data());
+  update_transforms(d, q);
+  rnea(d, nullptr, nullptr, true, g.data());
 }
 
-Eigen::VectorXd RigidBodyModel::gravity(const Eigen::VectorXd& q) {
+Eigen::VectorXd RigidBodyModel::gravity(const Eigen::VectorXd& q) const {
+  RigidBodyData d(*this);
   Eigen::VectorXd g(n_);
-  gravity(q, g);
+  gravity(d, q, g);
   return g;
 }
 
@@ -265,62 +275,66 @@ void RigidBodyModel::generalized_forces(const ConstVecRef& qd, const ConstVecRef
   Q -= b_.cwiseProduct(qd);
 }
 
-void RigidBodyModel::forward_dynamics(const ConstVecRef& q, const ConstVecRef& qd,
-                                      const ConstVecRef& u, VecRef qdd) {
+void RigidBodyModel::forward_dynamics(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,
+                                      const ConstVecRef& u, VecRef qdd) const {
   check("forward_dynamics(q)", q.size(), n_);
   check("forward_dynamics(qdd)", qdd.size(), n_);
-  generalized_forces(qd, u, Q_);
-  update_transforms(q);
-  crba(H_);
-  rnea(qd.data(), nullptr, true, rhs_.data());  // h + g
-  llt_.compute(H_);
-  if (llt_.info() != Eigen::Success)
+  generalized_forces(qd, u, d.Q);
+  update_transforms(d, q);
+  crba(d, d.H);
+  rnea(d, qd.data(), nullptr, true, d.rhs.data());  // h + g
+  d.llt.compute(d.H);
+  if (d.llt.info() != Eigen::Success)
     throw std::runtime_error("RigidBodyModel::forward_dynamics: H(q) is not positive definite");
-  qdd = Q_ - rhs_;
-  llt_.solveInPlace(qdd);
+  qdd = d.Q - d.rhs;
+  d.llt.solveInPlace(qdd);
 }
 
 Eigen::VectorXd RigidBodyModel::forward_dynamics(const Eigen::VectorXd& q,
                                                  const Eigen::VectorXd& qd,
-                                                 const Eigen::VectorXd& u) {
+                                                 const Eigen::VectorXd& u) const {
+  RigidBodyData d(*this);
   Eigen::VectorXd qdd(n_);
-  forward_dynamics(q, qd, u, qdd);
+  forward_dynamics(d, q, qd, u, qdd);
   return qdd;
 }
 
-void RigidBodyModel::forward_dynamics_aba(const ConstVecRef& q, const ConstVecRef& qd,
-                                          const ConstVecRef& u, VecRef qdd) {
+void RigidBodyModel::forward_dynamics_aba(RigidBodyData& d, const ConstVecRef& q,
+                                          const ConstVecRef& qd, const ConstVecRef& u,
+                                          VecRef qdd) const {
   check("forward_dynamics_aba(q)", q.size(), n_);
   check("forward_dynamics_aba(qdd)", qdd.size(), n_);
-  generalized_forces(qd, u, Q_);
-  update_transforms(q);
-  aba(qd.data(), Q_.data(), qdd.data());
+  generalized_forces(qd, u, d.Q);
+  update_transforms(d, q);
+  aba(d, qd.data(), d.Q.data(), qdd.data());
 }
 
 Eigen::VectorXd RigidBodyModel::forward_dynamics_aba(const Eigen::VectorXd& q,
                                                      const Eigen::VectorXd& qd,
-                                                     const Eigen::VectorXd& u) {
+                                                     const Eigen::VectorXd& u) const {
+  RigidBodyData d(*this);
   Eigen::VectorXd qdd(n_);
-  forward_dynamics_aba(q, qd, u, qdd);
+  forward_dynamics_aba(d, q, qd, u, qdd);
   return qdd;
 }
 
-double RigidBodyModel::kinetic_energy(const ConstVecRef& q, const ConstVecRef& qd) {
+double RigidBodyModel::kinetic_energy(RigidBodyData& d, const ConstVecRef& q,
+                                      const ConstVecRef& qd) const {
   check("kinetic_energy(qd)", qd.size(), n_);
-  forward_kinematics(q, kin_);
+  forward_kinematics(q, d.kin);
   double T = 0.0;
   for (std::size_t i = 0; i < chain_.rows.size(); ++i) {
     const ChainRow& row = chain_.rows[i];
     const int k = row_joint_[i];
     if (!row.has_body || k < 0) continue;
-    const Vector3d c = kin_.coms.col(static_cast<Eigen::Index>(i));
+    const Vector3d c = d.kin.coms.col(static_cast<Eigen::Index>(i));
     Vector3d w = Vector3d::Zero(), v = Vector3d::Zero();
     for (Eigen::Index j = 0; j <= k; ++j) {  // all joints up to this body's
-      const Vector3d z = kin_.joint_axes.col(j);
+      const Vector3d z = d.kin.joint_axes.col(j);
       w += z * qd(j);
-      v += z.cross(c - kin_.joint_origins.col(j)) * qd(j);
+      v += z.cross(c - d.kin.joint_origins.col(j)) * qd(j);
     }
-    const Matrix3d R = kin_.frames[i + 1].topLeftCorner<3, 3>();
+    const Matrix3d R = d.kin.frames[i + 1].topLeftCorner<3, 3>();
     const Matrix3d Iw = R *
                         Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
                             row.body.inertia.data()) *
@@ -330,26 +344,37 @@ double RigidBodyModel::kinetic_energy(const ConstVecRef& q, const ConstVecRef& q
   return T;
 }
 
-double RigidBodyModel::potential_energy(const ConstVecRef& q) {
-  forward_kinematics(q, kin_);
+double RigidBodyModel::potential_energy(RigidBodyData& d, const ConstVecRef& q) const {
+  forward_kinematics(q, d.kin);
   double U = 0.0;
   for (std::size_t i = 0; i < chain_.rows.size(); ++i)
     if (chain_.rows[i].has_body)
-      U += chain_.rows[i].body.mass * chain_.gravity * kin_.coms(2, static_cast<Eigen::Index>(i));
+      U += chain_.rows[i].body.mass * chain_.gravity * d.kin.coms(2, static_cast<Eigen::Index>(i));
   return U;
 }
 
-void RigidBodyModel::state_derivative(const double* x, const double* u, double* xdot) {
+void RigidBodyModel::state_derivative(RigidBodyData& d, const double* x, const double* u,
+                                      double* xdot) const {
   for (Eigen::Index k = 0; k < n_; ++k) {
-    qws_(k) = x[2 * k];
-    qdws_(k) = x[2 * k + 1];
+    d.qws(k) = x[2 * k];
+    d.qdws(k) = x[2 * k + 1];
   }
   const Eigen::Map<const Eigen::VectorXd> um(u, B_.cols());
-  forward_dynamics(qws_, qdws_, um, qddws_);
+  forward_dynamics(d, d.qws, d.qdws, um, d.qddws);
   for (Eigen::Index k = 0; k < n_; ++k) {
-    xdot[2 * k] = qdws_(k);
-    xdot[2 * k + 1] = qddws_(k);
+    xdot[2 * k] = d.qdws(k);
+    xdot[2 * k + 1] = d.qddws(k);
   }
+}
+
+double RigidBodyModel::kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  RigidBodyData d(*this);
+  return kinetic_energy(d, q, qd);
+}
+
+double RigidBodyModel::potential_energy(const Eigen::VectorXd& q) const {
+  RigidBodyData d(*this);
+  return potential_energy(d, q);
 }
 
 }  // namespace furuta

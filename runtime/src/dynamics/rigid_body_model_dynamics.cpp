@@ -69,43 +69,44 @@ Vector6d base_acceleration(bool with_gravity, double g) {
 }  // namespace
 
 // Recursive Newton–Euler, Featherstone table 5.1, for an unbranched chain (λ(k) = k − 1).
-void RigidBodyModel::rnea(const double* qd, const double* qdd, bool with_gravity, double* tau) {
+void RigidBodyModel::rnea(RigidBodyData& d, const double* qd, const double* qdd, bool with_gravity,
+                          double* tau) const {
   const auto n = static_cast<std::size_t>(n_);
   const Vector6d a0 = base_acceleration(with_gravity, chain_.gravity);
   for (std::size_t k = 0; k < n; ++k) {
     const double w = qd ? qd[k] : 0.0;
-    Vector6d& v = v_[k];
-    Vector6d& a = a_[k];
+    Vector6d& v = d.v[k];
+    Vector6d& a = d.a[k];
     if (k == 0) {
       v.setZero();
-      a = x_motion(E_[k], r_[k], a0);
+      a = x_motion(d.E[k], d.r[k], a0);
     } else {
-      v = x_motion(E_[k], r_[k], v_[k - 1]);
-      a = x_motion(E_[k], r_[k], a_[k - 1]);
+      v = x_motion(d.E[k], d.r[k], d.v[k - 1]);
+      a = x_motion(d.E[k], d.r[k], d.a[k - 1]);
     }
     a += cross_joint(v, w);  // v_k × S q̇ with v_k before adding S q̇ (S × S = 0)
     v(2) += w;
     if (qdd) a(2) += qdd[k];
     const Matrix6d& I = inertia_[k];
-    f_[k] = I * a + cross_force(v, I * v);
+    d.f[k] = I * a + cross_force(v, I * v);
   }
   for (std::size_t k = n; k-- > 0;) {
-    tau[k] = f_[k](2);
-    if (k > 0) f_[k - 1] += xt_force(E_[k], r_[k], f_[k]);
+    tau[k] = d.f[k](2);
+    if (k > 0) d.f[k - 1] += xt_force(d.E[k], d.r[k], d.f[k]);
   }
 }
 
 // Composite Rigid Body Algorithm, Featherstone table 6.2.
-void RigidBodyModel::crba(MatRef H) {
+void RigidBodyModel::crba(RigidBodyData& d, MatRef H) const {
   const auto n = static_cast<std::size_t>(n_);
-  for (std::size_t k = 0; k < n; ++k) IA_[k] = inertia_[k];  // Iᶜ_k, composite inertia
-  for (std::size_t k = n; k-- > 1;) IA_[k - 1] += xt_inertia_x(E_[k], r_[k], IA_[k]);
+  for (std::size_t k = 0; k < n; ++k) d.IA[k] = inertia_[k];  // Iᶜ_k, composite inertia
+  for (std::size_t k = n; k-- > 1;) d.IA[k - 1] += xt_inertia_x(d.E[k], d.r[k], d.IA[k]);
   for (std::size_t k = 0; k < n; ++k) {
-    Vector6d F = IA_[k].col(2);  // Iᶜ_k S
+    Vector6d F = d.IA[k].col(2);  // Iᶜ_k S
     const auto kk = static_cast<Eigen::Index>(k);
     H(kk, kk) = F(2);
     for (std::size_t j = k; j > 0; --j) {
-      F = xt_force(E_[j], r_[j], F);  // into the frame of body j − 1
+      F = xt_force(d.E[j], d.r[j], F);  // into the frame of body j − 1
       const auto jj = static_cast<Eigen::Index>(j - 1);
       H(jj, kk) = H(kk, jj) = F(2);
     }
@@ -113,42 +114,42 @@ void RigidBodyModel::crba(MatRef H) {
 }
 
 // Articulated Body Algorithm, Featherstone table 7.1, joint forces tau (length n).
-void RigidBodyModel::aba(const double* qd, const double* tau, double* qdd) {
+void RigidBodyModel::aba(RigidBodyData& d, const double* qd, const double* tau, double* qdd) const {
   const auto n = static_cast<std::size_t>(n_);
   // Pass 1: velocities, velocity-product accelerations c_k, bias forces pᴬ_k.
   for (std::size_t k = 0; k < n; ++k) {
-    Vector6d& v = v_[k];
+    Vector6d& v = d.v[k];
     if (k == 0)
       v.setZero();
     else
-      v = x_motion(E_[k], r_[k], v_[k - 1]);
-    c_[k] = cross_joint(v, qd[k]);
+      v = x_motion(d.E[k], d.r[k], d.v[k - 1]);
+    d.c[k] = cross_joint(v, qd[k]);
     v(2) += qd[k];
-    IA_[k] = inertia_[k];
-    pA_[k] = cross_force(v, inertia_[k] * v);
+    d.IA[k] = inertia_[k];
+    d.pA[k] = cross_force(v, inertia_[k] * v);
   }
   // Pass 2: articulated inertias, inward.
   for (std::size_t k = n; k-- > 0;) {
-    U_[k] = IA_[k].col(2);
-    D_[k] = U_[k](2);
-    if (!(D_[k] > 0.0))
+    d.U[k] = d.IA[k].col(2);
+    d.D[k] = d.U[k](2);
+    if (!(d.D[k] > 0.0))
       throw std::runtime_error("RigidBodyModel::forward_dynamics_aba: articulated inertia of "
                                "joint " + std::to_string(k) + " is not positive");
-    uA_[k] = tau[k] - pA_[k](2);
+    d.uA[k] = tau[k] - d.pA[k](2);
     if (k > 0) {
-      const Matrix6d Ia = IA_[k] - U_[k] * U_[k].transpose() / D_[k];
-      const Vector6d pa = pA_[k] + Ia * c_[k] + U_[k] * (uA_[k] / D_[k]);
-      IA_[k - 1] += xt_inertia_x(E_[k], r_[k], Ia);
-      pA_[k - 1] += xt_force(E_[k], r_[k], pa);
+      const Matrix6d Ia = d.IA[k] - d.U[k] * d.U[k].transpose() / d.D[k];
+      const Vector6d pa = d.pA[k] + Ia * d.c[k] + d.U[k] * (d.uA[k] / d.D[k]);
+      d.IA[k - 1] += xt_inertia_x(d.E[k], d.r[k], Ia);
+      d.pA[k - 1] += xt_force(d.E[k], d.r[k], pa);
     }
   }
   // Pass 3: accelerations, outward.
   const Vector6d a0 = base_acceleration(true, chain_.gravity);
   for (std::size_t k = 0; k < n; ++k) {
-    Vector6d a = x_motion(E_[k], r_[k], k == 0 ? a0 : a_[k - 1]) + c_[k];
-    qdd[k] = (uA_[k] - U_[k].dot(a)) / D_[k];
+    Vector6d a = x_motion(d.E[k], d.r[k], k == 0 ? a0 : d.a[k - 1]) + d.c[k];
+    qdd[k] = (d.uA[k] - d.U[k].dot(a)) / d.D[k];
     a(2) += qdd[k];
-    a_[k] = a;
+    d.a[k] = a;
   }
 }
 

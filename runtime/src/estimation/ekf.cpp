@@ -5,6 +5,8 @@
 #include <string>
 
 #include "furuta/runtime/numerics/expm.hpp"
+#include "detail/checks.hpp"
+#include "detail/filter_start.hpp"
 
 namespace furuta {
 namespace {
@@ -22,23 +24,23 @@ const EkfOptions& checked(const EkfOptions& o) {
   return o;
 }
 
-const Eigen::MatrixXd& checked_W(const DynamicsModel& model, const Eigen::MatrixXd& W) {
-  detail::check_size(W, model.num_inputs(), model.num_inputs(), kWhere, "W");
-  detail::check_covariance(W, false, kWhere, "W");
+Eigen::MatrixXd checked_W(const DynamicsModel& model, const ConstMatrixRef& W) {
+  detail::require_finite_size(kWhere, "W", W, model.num_inputs(), model.num_inputs());
+  detail::require_covariance(kWhere, "W", W, false);
   return W;
 }
 
-const Eigen::MatrixXd& checked_D(const DynamicsModel& model, const Eigen::MatrixXd& D) {
+Eigen::MatrixXd checked_D(const DynamicsModel& model, const ConstMatrixRef& D) {
   if (D.rows() < 1) throw std::invalid_argument(std::string(kWhere) + ": D must be non-empty");
-  detail::check_size(D, D.rows(), model.num_states(), kWhere, "D");
+  detail::require_finite_size(kWhere, "D", D, D.rows(), model.num_states());
   return D;
 }
 
 }  // namespace
 
-ExtendedKalmanFilter::ExtendedKalmanFilter(const DynamicsModel& model, const Eigen::MatrixXd& D,
-                                           const Eigen::MatrixXd& W, const Eigen::MatrixXd& V,
-                                           const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0,
+ExtendedKalmanFilter::ExtendedKalmanFilter(const DynamicsModel& model, const ConstMatrixRef& D,
+                                           const ConstMatrixRef& W, const ConstMatrixRef& V,
+                                           const ConstVectorRef& x0, const ConstMatrixRef& P0,
                                            const EkfOptions& options)
     : StateEstimator(model.num_states(), static_cast<int>(D.rows()), model.num_inputs()),
       model_(model),
@@ -65,17 +67,17 @@ ExtendedKalmanFilter::ExtendedKalmanFilter(const DynamicsModel& model, const Eig
   reset(x0, P0);
 }
 
-void ExtendedKalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0) {
+void ExtendedKalmanFilter::reset(const ConstVectorRef& x0, const ConstMatrixRef& P0) {
   detail::start_filter(x0, P0, num_states(), "ExtendedKalmanFilter::reset", x_bar_, x_hat_, P_bar_, P_hat_);
   restart();
 }
 
-const Eigen::VectorXd& ExtendedKalmanFilter::do_correct(const Eigen::VectorXd& y) {
+const Eigen::VectorXd& ExtendedKalmanFilter::do_correct(const ConstVectorRef& y) {
   corrector_.correct(x_bar_, P_bar_, y, x_hat_, P_hat_);
   return x_hat_;
 }
 
-void ExtendedKalmanFilter::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+void ExtendedKalmanFilter::linearize(const ConstVectorRef& x, const ConstVectorRef& u,
                                      bool with_state) {
   const Eigen::Index nx = num_states(), nu = num_inputs();
   const double T = options_.sample_period;
@@ -94,7 +96,7 @@ void ExtendedKalmanFilter::linearize(const Eigen::VectorXd& x, const Eigen::Vect
   if (with_state) g0f_ = E_.block(0, nx + nu, nx, 1);
 }
 
-void ExtendedKalmanFilter::integrate(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+void ExtendedKalmanFilter::integrate(const ConstVectorRef& x, const ConstVectorRef& u,
                                      Eigen::VectorXd& x_out) {
   // Classical RK4 with n equal steps h = T/n of ẋ = f(x, u), u held.
   const int n = options_.rk4_substeps;
@@ -112,7 +114,7 @@ void ExtendedKalmanFilter::integrate(const Eigen::VectorXd& x, const Eigen::Vect
   }
 }
 
-void ExtendedKalmanFilter::do_predict(const Eigen::VectorXd& u) {
+void ExtendedKalmanFilter::do_predict(const ConstVectorRef& u) {
   const bool linearized = options_.prediction == EkfPrediction::Linearized;
   linearize(x_hat_, u, linearized);
   if (linearized) {
@@ -129,10 +131,10 @@ void ExtendedKalmanFilter::do_predict(const Eigen::VectorXd& u) {
   detail::symmetrize(P_bar_);
 }
 
-Eigen::VectorXd ExtendedKalmanFilter::propagate(const Eigen::VectorXd& x,
-                                                const Eigen::VectorXd& u) const {
-  detail::check_size(x, num_states(), "ExtendedKalmanFilter::propagate", "x");
-  detail::check_size(u, num_inputs(), "ExtendedKalmanFilter::propagate", "u");
+Eigen::VectorXd ExtendedKalmanFilter::propagate(const ConstVectorRef& x,
+                                                const ConstVectorRef& u) const {
+  detail::require_finite_size("ExtendedKalmanFilter::propagate", "x", x, num_states());
+  detail::require_finite_size("ExtendedKalmanFilter::propagate", "u", u, num_inputs());
   ExtendedKalmanFilter scratch(*this);  // keeps this filter's workspace untouched
   Eigen::VectorXd out(num_states());
   if (options_.prediction == EkfPrediction::Linearized) {

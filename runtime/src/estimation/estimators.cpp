@@ -1,5 +1,8 @@
 #include "furuta/runtime/estimation/estimators.hpp"
 
+#include "detail/checks.hpp"
+#include "detail/filter_start.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -8,10 +11,6 @@ namespace furuta {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
-
-std::string dims(Eigen::Index r, Eigen::Index c) {
-  return std::to_string(r) + "x" + std::to_string(c);
-}
 
 void check_sigma(double sigma, const char* where) {
   if (!(sigma >= 0.0) || !std::isfinite(sigma))
@@ -23,8 +22,8 @@ void check_sigma(double sigma, const char* where) {
 
 StateEstimator::StateEstimator(int nx, int ny, int nu) : nx_(nx), ny_(ny), nu_(nu) {}
 
-const Eigen::VectorXd& StateEstimator::correct(const Eigen::VectorXd& y) {
-  detail::check_size(y, ny_, "StateEstimator::correct", "y");
+const Eigen::VectorXd& StateEstimator::correct(const ConstVectorRef& y) {
+  detail::require_finite_size("StateEstimator::correct", "y", y, ny_);
   if (corrected_)
     throw std::logic_error(name() + ": correct() called twice; call predict() in between");
   const Eigen::VectorXd& x = do_correct(y);
@@ -32,8 +31,8 @@ const Eigen::VectorXd& StateEstimator::correct(const Eigen::VectorXd& y) {
   return x;
 }
 
-void StateEstimator::predict(const Eigen::VectorXd& u) {
-  detail::check_size(u, nu_, "StateEstimator::predict", "u");
+void StateEstimator::predict(const ConstVectorRef& u) {
+  detail::require_finite_size("StateEstimator::predict", "u", u, nu_);
   if (!corrected_)
     throw std::logic_error(name() + ": predict() called without a preceding correct()");
   do_predict(u);
@@ -71,47 +70,12 @@ Eigen::MatrixXd actuator_covariance(double sigma_w, int nu) {
 
 namespace detail {
 
-void check_size(const Eigen::MatrixXd& M, Eigen::Index rows, Eigen::Index cols,
-                const char* where, const char* what) {
-  if (M.rows() != rows || M.cols() != cols)
-    throw std::invalid_argument(std::string(where) + ": wrong size of " + what + ": expected " +
-                                dims(rows, cols) + ", got " + dims(M.rows(), M.cols()));
-  if (!M.allFinite())
-    throw std::invalid_argument(std::string(where) + ": " + what + " has non-finite entries");
-}
-
-void check_size(const Eigen::VectorXd& v, Eigen::Index n, const char* where, const char* what) {
-  if (v.size() != n)
-    throw std::invalid_argument(std::string(where) + ": wrong size of " + what + ": expected " +
-                                std::to_string(n) + ", got " + std::to_string(v.size()));
-  if (!v.allFinite())
-    throw std::invalid_argument(std::string(where) + ": " + what + " has non-finite entries");
-}
-
-void check_covariance(const Eigen::MatrixXd& M, bool definite, const char* where,
-                      const char* what) {
-  const double scale = std::max(M.cwiseAbs().maxCoeff(), 1e-300);
-  if ((M - M.transpose()).cwiseAbs().maxCoeff() > 1e-10 * scale)
-    throw std::invalid_argument(std::string(where) + ": " + what + " must be symmetric");
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M, Eigen::EigenvaluesOnly);
-  const double lo = eig.eigenvalues().minCoeff();
-  if (definite ? !(lo > 0.0) : lo < -1e-12 * scale)
-    throw std::invalid_argument(std::string(where) + ": " + what + " must be positive " +
-                                (definite ? "definite" : "semidefinite") +
-                                " (smallest eigenvalue " + std::to_string(lo) + ")");
-}
-
-void symmetrize(Eigen::MatrixXd& M) {
-  for (Eigen::Index j = 0; j < M.cols(); ++j)
-    for (Eigen::Index i = j + 1; i < M.rows(); ++i) M(i, j) = M(j, i) = 0.5 * (M(i, j) + M(j, i));
-}
-
-void start_filter(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0, Eigen::Index nx,
+void start_filter(const ConstVectorRef& x0, const ConstMatrixRef& P0, Eigen::Index nx,
                   const char* where, Eigen::VectorXd& x_bar, Eigen::VectorXd& x_hat,
                   Eigen::MatrixXd& P_bar, Eigen::MatrixXd& P_hat) {
-  check_size(x0, nx, where, "x0");
-  check_size(P0, nx, nx, where, "P0");
-  check_covariance(P0, false, where, "P0");
+  require_finite_size(where, "x0", x0, nx);
+  require_finite_size(where, "P0", P0, nx, nx);
+  require_covariance(where, "P0", P0, false);
   x_bar = x0;
   x_hat = x0;
   P_bar = P0;

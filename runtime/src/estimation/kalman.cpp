@@ -4,11 +4,13 @@
 #include <string>
 
 #include "furuta/runtime/control/dare.hpp"
+#include "detail/checks.hpp"
+#include "detail/filter_start.hpp"
 
 namespace furuta {
 namespace {
 
-int states_of(const Eigen::MatrixXd& Phi, const char* where) {
+int states_of(const ConstMatrixRef& Phi, const char* where) {
   if (Phi.rows() < 1 || Phi.rows() != Phi.cols())
     throw std::invalid_argument(std::string(where) + ": Phi must be square and non-empty, got " +
                                 std::to_string(Phi.rows()) + "x" + std::to_string(Phi.cols()));
@@ -16,24 +18,24 @@ int states_of(const Eigen::MatrixXd& Phi, const char* where) {
 }
 
 // Checks the linear model and the noise covariances; returns Γw W Γwᵀ.
-Eigen::MatrixXd checked_process_noise(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-                              const Eigen::MatrixXd& D, const Eigen::MatrixXd& W,
-                              const Eigen::MatrixXd& V, const Eigen::MatrixXd& Gamma_w,
-                              const char* where) {
+Eigen::MatrixXd checked_process_noise(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma,
+                                      const ConstMatrixRef& D, const ConstMatrixRef& W,
+                                      const ConstMatrixRef& V, const ConstMatrixRef& Gamma_w,
+                                      const char* where) {
   const Eigen::Index nx = states_of(Phi, where);
   if (Gamma.cols() < 1 || D.rows() < 1)
     throw std::invalid_argument(std::string(where) + ": Gamma and D must be non-empty");
-  detail::check_size(Phi, nx, nx, where, "Phi");
-  detail::check_size(Gamma, nx, Gamma.cols(), where, "Gamma");
-  detail::check_size(D, D.rows(), nx, where, "D");
+  detail::require_finite_size(where, "Phi", Phi, nx, nx);
+  detail::require_finite_size(where, "Gamma", Gamma, nx, Gamma.cols());
+  detail::require_finite_size(where, "D", D, D.rows(), nx);
   const Eigen::MatrixXd& Gw = Gamma_w.size() == 0 ? Gamma : Gamma_w;
   if (Gw.cols() < 1)
     throw std::invalid_argument(std::string(where) + ": Gamma_w must have at least one column");
-  detail::check_size(Gw, nx, Gw.cols(), where, "Gamma_w");
-  detail::check_size(W, Gw.cols(), Gw.cols(), where, "W");
-  detail::check_covariance(W, false, where, "W");
-  detail::check_size(V, D.rows(), D.rows(), where, "V");
-  detail::check_covariance(V, true, where, "V");
+  detail::require_finite_size(where, "Gamma_w", Gw, nx, Gw.cols());
+  detail::require_finite_size(where, "W", W, Gw.cols(), Gw.cols());
+  detail::require_covariance(where, "W", W, false);
+  detail::require_finite_size(where, "V", V, D.rows(), D.rows());
+  detail::require_covariance(where, "V", V, true);
   Eigen::MatrixXd Qd = Gw * W * Gw.transpose();
   detail::symmetrize(Qd);
   return Qd;
@@ -43,15 +45,14 @@ Eigen::MatrixXd checked_process_noise(const Eigen::MatrixXd& Phi, const Eigen::M
 
 // --- KalmanCorrector ---------------------------------------------------------------------
 
-KalmanCorrector::KalmanCorrector(const Eigen::MatrixXd& D, const Eigen::MatrixXd& V)
-    : D_(D), V_(V) {
+KalmanCorrector::KalmanCorrector(const ConstMatrixRef& D, const ConstMatrixRef& V) : D_(D), V_(V) {
   constexpr const char* kWhere = "KalmanCorrector";
   if (D.rows() < 1 || D.cols() < 1)
     throw std::invalid_argument(std::string(kWhere) + ": D must be non-empty");
   const Eigen::Index ny = D.rows(), nx = D.cols();
-  detail::check_size(D, ny, nx, kWhere, "D");
-  detail::check_size(V, ny, ny, kWhere, "V");
-  detail::check_covariance(V, true, kWhere, "V");
+  detail::require_finite_size(kWhere, "D", D, ny, nx);
+  detail::require_finite_size(kWhere, "V", V, ny, ny);
+  detail::require_covariance(kWhere, "V", V, true);
   S_.resize(ny, ny);
   DP_.resize(ny, nx);
   LcT_.resize(ny, nx);
@@ -64,8 +65,8 @@ KalmanCorrector::KalmanCorrector(const Eigen::MatrixXd& D, const Eigen::MatrixXd
   llt_ = Eigen::LLT<Eigen::MatrixXd>(ny);
 }
 
-void KalmanCorrector::correct(const Eigen::VectorXd& x_bar, const Eigen::MatrixXd& P_bar,
-                              const Eigen::VectorXd& y, Eigen::VectorXd& x_hat,
+void KalmanCorrector::correct(const ConstVectorRef& x_bar, const ConstMatrixRef& P_bar,
+                              const ConstVectorRef& y, Eigen::VectorXd& x_hat,
                               Eigen::MatrixXd& P_hat) {
   // e = y − D x̄
   e_ = y;
@@ -102,10 +103,10 @@ void KalmanCorrector::correct(const Eigen::VectorXd& x_bar, const Eigen::MatrixX
 
 // --- KalmanFilter ------------------------------------------------------------------------
 
-KalmanFilter::KalmanFilter(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-                           const Eigen::MatrixXd& D, const Eigen::MatrixXd& W,
-                           const Eigen::MatrixXd& V, const Eigen::VectorXd& x0,
-                           const Eigen::MatrixXd& P0, const Eigen::MatrixXd& Gamma_w)
+KalmanFilter::KalmanFilter(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma,
+                           const ConstMatrixRef& D, const ConstMatrixRef& W,
+                           const ConstMatrixRef& V, const ConstVectorRef& x0,
+                           const ConstMatrixRef& P0, const ConstMatrixRef& Gamma_w)
     : StateEstimator(states_of(Phi, "KalmanFilter"), static_cast<int>(D.rows()),
                      static_cast<int>(Gamma.cols())),
       Phi_(Phi),
@@ -119,17 +120,17 @@ KalmanFilter::KalmanFilter(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Ga
   reset(x0, P0);
 }
 
-void KalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0) {
+void KalmanFilter::reset(const ConstVectorRef& x0, const ConstMatrixRef& P0) {
   detail::start_filter(x0, P0, num_states(), "KalmanFilter::reset", x_bar_, x_hat_, P_bar_, P_hat_);
   restart();
 }
 
-const Eigen::VectorXd& KalmanFilter::do_correct(const Eigen::VectorXd& y) {
+const Eigen::VectorXd& KalmanFilter::do_correct(const ConstVectorRef& y) {
   corrector_.correct(x_bar_, P_bar_, y, x_hat_, P_hat_);
   return x_hat_;
 }
 
-void KalmanFilter::do_predict(const Eigen::VectorXd& u) {
+void KalmanFilter::do_predict(const ConstVectorRef& u) {
   // x̄(k+1) = Φ x̂ + Γ u
   x_bar_.noalias() = Phi_ * x_hat_;
   x_bar_.noalias() += Gamma_ * u;
@@ -142,9 +143,9 @@ void KalmanFilter::do_predict(const Eigen::VectorXd& u) {
 
 // --- steady state ------------------------------------------------------------------------
 
-SteadyStateKalman steady_state_kalman(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-                                      const Eigen::MatrixXd& D, const Eigen::MatrixXd& W,
-                                      const Eigen::MatrixXd& V, const Eigen::MatrixXd& Gamma_w) {
+SteadyStateKalman steady_state_kalman(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma,
+                                      const ConstMatrixRef& D, const ConstMatrixRef& W,
+                                      const ConstMatrixRef& V, const ConstMatrixRef& Gamma_w) {
   const Eigen::MatrixXd Qd =
       checked_process_noise(Phi, Gamma, D, W, V, Gamma_w, "steady_state_kalman");
   // The filter DARE is the control DARE of the dual system (Φᵀ, Dᵀ):
@@ -166,13 +167,11 @@ SteadyStateKalman steady_state_kalman(const Eigen::MatrixXd& Phi, const Eigen::M
   return ss;
 }
 
-SteadyStateKalmanFilter::SteadyStateKalmanFilter(const Eigen::MatrixXd& Phi,
-                                                 const Eigen::MatrixXd& Gamma,
-                                                 const Eigen::MatrixXd& D,
-                                                 const Eigen::MatrixXd& W,
-                                                 const Eigen::MatrixXd& V,
-                                                 const Eigen::VectorXd& x0,
-                                                 const Eigen::MatrixXd& Gamma_w)
+SteadyStateKalmanFilter::SteadyStateKalmanFilter(const ConstMatrixRef& Phi,
+                                                 const ConstMatrixRef& Gamma,
+                                                 const ConstMatrixRef& D, const ConstMatrixRef& W,
+                                                 const ConstMatrixRef& V, const ConstVectorRef& x0,
+                                                 const ConstMatrixRef& Gamma_w)
     : StateEstimator(states_of(Phi, "SteadyStateKalmanFilter"), static_cast<int>(D.rows()),
                      static_cast<int>(Gamma.cols())),
       Phi_(Phi),
@@ -184,14 +183,14 @@ SteadyStateKalmanFilter::SteadyStateKalmanFilter(const Eigen::MatrixXd& Phi,
   reset(x0);
 }
 
-void SteadyStateKalmanFilter::reset(const Eigen::VectorXd& x0) {
-  detail::check_size(x0, num_states(), "SteadyStateKalmanFilter::reset", "x0");
+void SteadyStateKalmanFilter::reset(const ConstVectorRef& x0) {
+  detail::require_finite_size("SteadyStateKalmanFilter::reset", "x0", x0, num_states());
   x_bar_ = x0;
   x_hat_ = x0;
   restart();
 }
 
-const Eigen::VectorXd& SteadyStateKalmanFilter::do_correct(const Eigen::VectorXd& y) {
+const Eigen::VectorXd& SteadyStateKalmanFilter::do_correct(const ConstVectorRef& y) {
   // x̂ = x̄ + Lc (y − D x̄)
   e_ = y;
   e_.noalias() -= D_ * x_bar_;
@@ -200,7 +199,7 @@ const Eigen::VectorXd& SteadyStateKalmanFilter::do_correct(const Eigen::VectorXd
   return x_hat_;
 }
 
-void SteadyStateKalmanFilter::do_predict(const Eigen::VectorXd& u) {
+void SteadyStateKalmanFilter::do_predict(const ConstVectorRef& u) {
   // x̄(k+1) = Φ x̂ + Γ u
   x_bar_.noalias() = Phi_ * x_hat_;
   x_bar_.noalias() += Gamma_ * u;

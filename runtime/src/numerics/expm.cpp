@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "detail/control_detail.hpp"
+#include "detail/checks.hpp"
 
 namespace furuta {
 namespace {
@@ -47,9 +47,9 @@ constexpr double kB13[] = {64764752532480000.0,
 
 }  // namespace
 
-MatrixXd expm(const MatrixXd& A) {
-  control_detail::require_square("expm", "A", A);
-  control_detail::require_finite("expm", "A", A);
+MatrixXd expm(const ConstMatrixRef& A) {
+  detail::require_square("expm", "A", A);
+  detail::require_finite("expm", "A", A);
   if (A.size() == 0) return MatrixXd(0, 0);
   ExpmWorkspace w(A.rows());
   MatrixXd E(A.rows(), A.cols());
@@ -71,7 +71,7 @@ ExpmWorkspace::ExpmWorkspace(Eigen::Index n)
 
 // Products are coefficient-based (lazyProduct): for the small matrices of this project
 // that is faster than the blocked matrix-matrix kernel and allocates nothing.
-void ExpmWorkspace::compute(const Eigen::Ref<const MatrixXd>& A, Eigen::Ref<MatrixXd> E) {
+void ExpmWorkspace::compute(const ConstMatrixRef& A, Eigen::Ref<MatrixXd> E) {
   if (n_ == 0) return;
   const auto I = MatrixXd::Identity(n_, n_);
   // ‖A‖₁ = max_j Σ_i |a_ij| selects the degree.

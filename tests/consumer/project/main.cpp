@@ -63,7 +63,8 @@ furuta::DhTable single_pendulum_chain() {
 
 int main() {
   std::printf("furuta_single (installed) against furuta::RigidBodyModel:\n");
-  furuta::RigidBodyModel reference(single_pendulum_chain());
+  const furuta::RigidBodyModel reference(single_pendulum_chain());
+  furuta::RigidBodyData data(reference);
   const furuta_single::Parameters p;
   const double states[][4] = {{0.3, -0.7, 0.2, 1.1}, {1.2, 0.4, 2.9, -2.0}, {-2.0, 1.5, -0.6, 0.3}};
   const double u = 0.8;
@@ -71,7 +72,7 @@ int main() {
   for (const auto& x : states) {
     double xdot[4], xdot_ref[4];
     furuta_single::dynamics(x, &u, p, xdot);
-    reference.state_derivative(x, &u, xdot_ref);
+    reference.state_derivative(data, x, &u, xdot_ref);
     std::printf("  x = (%5.2f %5.2f %5.2f %5.2f)  xdot = (%9.5f %9.5f %9.5f %9.5f)\n", x[0], x[1],
                 x[2], x[3], xdot[0], xdot[1], xdot[2], xdot[3]);
     for (int i = 0; i < 4; ++i)

@@ -19,13 +19,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const furuta::ModelSpec spec = furuta::load_spec(argv[1]);
-  furuta::RigidBodyModel reference(furuta::to_dh_table(spec));
+  const furuta::RigidBodyModel reference(furuta::to_dh_table(spec));
+  furuta::RigidBodyData data(reference);
   const furuta_single::Parameters p;
   const double x[4] = {0.7, -0.2, 2.4, 1.6};
   const double u = -0.4;
   double xdot[4], xdot_ref[4];
   furuta_single::dynamics(x, &u, p, xdot);
-  reference.state_derivative(x, &u, xdot_ref);
+  reference.state_derivative(data, x, &u, xdot_ref);
   double worst = 0;
   for (int i = 0; i < 4; ++i)
     worst = std::max(worst, std::abs(xdot[i] - xdot_ref[i]) / (1 + std::abs(xdot_ref[i])));

@@ -27,6 +27,7 @@ TEST(TemplateEngine, ErrorsNameTheTemplate) {
   EXPECT_THROW(render_template("t", "{{/F}}", v), std::runtime_error);
   try {
     render_template("model.in.hpp", "{{NOPE}}", v);
+    ADD_FAILURE() << "an unknown key must throw";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("model.in.hpp"), std::string::npos);
   }

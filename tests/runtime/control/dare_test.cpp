@@ -81,7 +81,7 @@ TEST(Dare, FurutaSingleUprightSampled) {
 }
 
 TEST(Dare, FurutaDoubleUprightSampled) {
-  // Thesis weights (SEED_NOTES §4): 200, 500, 500 on the positions, 1 on the speeds and input.
+  // Thesis weights (ch. 2): 200, 500, 500 on the positions, 1 on the speeds and input.
   GeneratedModel<furuta_double::Model> model;
   const test::SampledModel m = test::linearize_and_sample(model, "upright", 0.01);
   const MatrixXd Q = (VectorXd(6) << 200, 1, 500, 1, 500, 1).finished().asDiagonal();

@@ -1,4 +1,4 @@
-// The thesis's linear double-pendulum study (SEED_NOTES §4): furuta_double linearised upright,
+// The thesis's linear double-pendulum study (ch. 2): furuta_double linearised upright,
 // ZOH with T = 0.01 s, discrete LQR with Q = diag(200, 1, 500, 1, 500, 1), R = 1, and the
 // tracking run to x_d = [π/4, 0, …] from x0 = [π, 0, 0, 0.1, 0, −0.1].
 //

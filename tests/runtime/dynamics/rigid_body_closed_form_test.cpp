@@ -92,7 +92,7 @@ TEST(RigidBodyClosedForm, PlanarDoublePendulum) {
   }
 }
 
-// The single Furuta pendulum, thesis DH table (SEED_NOTES §1), standard DH:
+// The single Furuta pendulum, thesis DH table (ch. 1.2), standard DH:
 //   row 1 [a0, 0, −90°, θ1], row 2 fixed [d0, 0, −90°, −90°], row 3 [a1, 0, 0, θ2].
 // Hand derivation: frame 1 has x1 = (c1, s1, 0), y1 = (0, 0, −1), z1 = (−s1, c1, 0), origin
 // a0 x1. Row 2 gives x2 = −y1 = up, z2 = x1 (the pendulum axis is along the arm), y2 = −z1, and

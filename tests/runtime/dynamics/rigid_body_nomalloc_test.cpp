@@ -72,21 +72,22 @@ TEST_P(NoMallocChain, AllocationFreePathMatchesAndDoesNotAllocate) {
   VectorXd tau(n), h(n), g(n), a(n), aba(n), Q(n);
   ChainKinematics kin = kin_ref;
   double T = 0, U = 0;
+  RigidBodyData d(rb);  // the workspace, made before the guard
   {
     NoMalloc guard;
     for (int rep = 0; rep < 3; ++rep) {
-      rb.mass_matrix(q, H);
-      rb.mass_matrix(q, big.block(1, 2, n, n));
-      rb.inverse_dynamics(q, qd, qdd, true, tau);
-      rb.bias(q, qd, h);
-      rb.gravity(q, g);
+      rb.mass_matrix(d, q, H);
+      rb.mass_matrix(d, q, big.block(1, 2, n, n));
+      rb.inverse_dynamics(d, q, qd, qdd, true, tau);
+      rb.bias(d, q, qd, h);
+      rb.gravity(d, q, g);
       rb.generalized_forces(qd, u, Q);
-      rb.forward_dynamics(q, qd, u, a);
-      rb.forward_dynamics_aba(q, qd, u, aba);
+      rb.forward_dynamics(d, q, qd, u, a);
+      rb.forward_dynamics_aba(d, q, qd, u, aba);
       rb.forward_kinematics(q, kin);
-      T = rb.kinetic_energy(q, qd);
-      U = rb.potential_energy(q);
-      rb.state_derivative(x.data(), u.data(), xdot.data());
+      T = rb.kinetic_energy(d, q, qd);
+      U = rb.potential_energy(d, q);
+      rb.state_derivative(d, x.data(), u.data(), xdot.data());
     }
   }
   EXPECT_EQ(H, H_ref);

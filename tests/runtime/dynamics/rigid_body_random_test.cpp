@@ -119,9 +119,10 @@ TEST_P(RandomChain, KineticEnergyAndPowerBalance) {
     const double T = rb.kinetic_energy(q, qd);
     EXPECT_NEAR(T, 0.5 * qd.dot(rb.mass_matrix(q) * qd), 1e-12 * (1 + T));
     // d(T + U)/dt along the flow (one RK4 step of ±δ with u held) = q̇ᵀ (B u − b∘q̇).
+    RigidBodyData data(rb);
     const auto f = [&](const VectorXd& x) {
       VectorXd xd(2 * n_);
-      rb.state_derivative(x.data(), u.data(), xd.data());
+      rb.state_derivative(data, x.data(), u.data(), xd.data());
       return xd;
     };
     VectorXd x(2 * n_);

@@ -1,7 +1,7 @@
-// The Kalman filter's correction and prediction and the EKF's correction and integrating
-// state prediction run without heap allocation (Eigen's run-time malloc guard; this test
-// compiles the runtime's sources itself with EIGEN_RUNTIME_NO_MALLOC). The EKF's
-// prediction calls expm, which allocates.
+// The Kalman filter's correction and prediction and the EKF's correction and both of its
+// predictions (the exact ZOH one through the matrix exponential's preallocated workspace, and
+// the integrating one) run without heap allocation (Eigen's run-time malloc guard; this test
+// compiles the runtime's sources itself with EIGEN_RUNTIME_NO_MALLOC).
 #include <gtest/gtest.h>
 
 #include "furuta/runtime/estimation/ekf.hpp"

@@ -1,5 +1,5 @@
 // furuta inspect and eval: textbook forms of the derived equations and numbers that match
-// closed forms worked out by hand for the single pendulum (SEED_NOTES §1, with the 3-D
+// closed forms worked out by hand for the single pendulum (thesis ch. 1.2, with the 3-D
 // inertia term the thesis misses):
 //   H11 = I1 + m2 a0² + (I2 + m2 l1²) sin²θ2,  H12 = −m2 a0 l1 cos θ2,  H22 = I2 + m2 l1²,
 //   h1 = m2 a0 l1 sin θ2 θ̇2² + 2 (I2 + m2 l1²) sin θ2 cos θ2 θ̇1 θ̇2,

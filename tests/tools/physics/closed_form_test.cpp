@@ -219,7 +219,7 @@ TEST(CazzolatoPrime, GeneratedSinglePendulumIsTheirSlenderBarCase) {
   EXPECT_LE(eQ, 1e-10);
 }
 
-// SEED_NOTES: the thesis's H11 = I1 + m2 a0² lacks (I2 + m2 l1²) sin²θ2. With the thesis's
+// The thesis's H11 (ch. 1.2) = I1 + m2 a0² lacks (I2 + m2 l1²) sin²θ2. With the thesis's
 // parameters (the example spec), our H11 − (I1 + m2 a0²) is exactly that term — zero upright
 // and hanging, 0.012 kg·m² (a third of H11) with the pendulum horizontal.
 TEST(CazzolatoPrime, ThesisH11LacksTheSinSquaredTerm) {

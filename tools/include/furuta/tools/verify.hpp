@@ -5,8 +5,8 @@
 //  - equivalence: the generated C++ (compiled with the host compiler and loaded) against
 //    the symbolic model (GiNaC evaluation) against an independent numeric implementation
 //    (RigidBodyModel: CRBA for H, recursive Newton–Euler for h and g, ABA for q̈) —
-//    H, h, g, Q, q̈, T, U; error = ‖a − b‖∞ / max(‖b‖∞, 1) per quantity, worst over
-//    quantities and states;
+//    H, h, g, Q, q̈, T, U; error = ‖a − b‖∞ / ‖b‖∞ per quantity (‖a − b‖∞ where b = 0),
+//    worst over quantities and states;
 //  - physics: H symmetric positive definite; Ḣ − 2C skew-symmetric (C from Christoffel
 //    symbols); h = C q̇; dE/dt = q̇ᵀQ;
 //  - analytic Jacobians ∂f/∂x, ∂f/∂u of the generated code against central differences;

@@ -3,7 +3,7 @@
 //
 // With u held constant over each sample period T,  x(k+1) = Φ x(k) + Γ u(k):
 //   Φ  = e^{FT}                      (n×n)
-//   Γ0 = ∫₀ᵀ e^{Fs} ds               (n×n; the EKF's prediction uses it, SEED_NOTES §3)
+//   Γ0 = ∫₀ᵀ e^{Fs} ds               (n×n; the EKF's prediction uses it, thesis §2.1.2)
 //   Γ  = Γ0 G                        (n×m)
 // all from one exponential of the augmented 2n×2n matrix
 //   exp([F I; 0 0] T) = [Φ Γ0; 0 I],
@@ -13,6 +13,8 @@
 #pragma once
 
 #include <Eigen/Dense>
+
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 
 namespace furuta {
 
@@ -29,6 +31,6 @@ struct Discretization {
 /// @throws std::invalid_argument if G does not have F's number of rows.
 /// @throws std::invalid_argument if T is not a finite number > 0.
 /// @throws std::invalid_argument if an entry of F or G is not finite.
-Discretization c2d(const Eigen::MatrixXd& F, const Eigen::MatrixXd& G, double T);
+Discretization c2d(const ConstMatrixRef& F, const ConstMatrixRef& G, double T);
 
 }  // namespace furuta

@@ -21,6 +21,7 @@
 #include <Eigen/Dense>
 
 #include "furuta/runtime/control/dare.hpp"  // RiccatiSolution, RiccatiOptions
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 
 namespace furuta {
 
@@ -36,15 +37,14 @@ namespace furuta {
 /// @throws std::runtime_error if the sign iteration does not converge within
 ///         options.max_iterations (H has eigenvalues on or near the imaginary axis), or its
 ///         result is not a stabilising PSD solution.
-RiccatiSolution solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                           const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
+RiccatiSolution solve_care(const ConstMatrixRef& A, const ConstMatrixRef& B,
+                           const ConstMatrixRef& Q, const ConstMatrixRef& R,
                            const RiccatiOptions& options = {});
 
 /// The relative CARE residual of a candidate X (formula above); 0 when every term is 0.
 /// @throws std::invalid_argument if the sizes do not match (as for solve_care) or R is not
 ///         symmetric positive definite.
-double care_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                     const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
-                     const Eigen::MatrixXd& X);
+double care_residual(const ConstMatrixRef& A, const ConstMatrixRef& B, const ConstMatrixRef& Q,
+                     const ConstMatrixRef& R, const ConstMatrixRef& X);
 
 }  // namespace furuta

@@ -22,15 +22,17 @@
 #include <complex>
 #include <vector>
 
+#include "furuta/runtime/numerics/eigen_ref.hpp"
+
 namespace furuta {
 
 /// 𝒞 = [B AB … Aⁿ⁻¹B], n×(n·m), for A n×n, B n×m.
 /// @throws std::invalid_argument if A is not square or B does not have n rows.
-Eigen::MatrixXd controllability_matrix(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B);
+Eigen::MatrixXd controllability_matrix(const ConstMatrixRef& A, const ConstMatrixRef& B);
 
 /// 𝒪 = [C; CA; …; CAⁿ⁻¹], (n·p)×n, for A n×n, C p×n.
 /// @throws std::invalid_argument if A is not square or C does not have n columns.
-Eigen::MatrixXd observability_matrix(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C);
+Eigen::MatrixXd observability_matrix(const ConstMatrixRef& A, const ConstMatrixRef& C);
 
 struct NumericalRank {
   int rank = 0;                     ///< #{σᵢ > tolerance}
@@ -41,7 +43,7 @@ struct NumericalRank {
 /// Numerical rank of M by JacobiSVD. A negative `tolerance` selects the default
 /// max(rows, cols) · ε · σ_max.
 /// @throws std::invalid_argument if an entry of M is not finite.
-NumericalRank numerical_rank(const Eigen::MatrixXd& M, double tolerance = -1.0);
+NumericalRank numerical_rank(const ConstMatrixRef& M, double tolerance = -1.0);
 
 /// One eigenvalue of A with its PBH margin (see above).
 struct PbhMode {
@@ -57,13 +59,13 @@ inline constexpr double kPbhTolerance = 1e-10;
 /// PBH controllability test of every eigenvalue of A (n×n) with B (n×m).
 /// @throws std::invalid_argument if A is not square, B does not have n rows, or an entry
 ///         is not finite.
-std::vector<PbhMode> pbh_controllability(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+std::vector<PbhMode> pbh_controllability(const ConstMatrixRef& A, const ConstMatrixRef& B,
                                          double tolerance = kPbhTolerance);
 
 /// PBH observability test of every eigenvalue of A (n×n) with C (p×n).
 /// @throws std::invalid_argument if A is not square, C does not have n columns, or an
 ///         entry is not finite.
-std::vector<PbhMode> pbh_observability(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
+std::vector<PbhMode> pbh_observability(const ConstMatrixRef& A, const ConstMatrixRef& C,
                                        double tolerance = kPbhTolerance);
 
 }  // namespace furuta

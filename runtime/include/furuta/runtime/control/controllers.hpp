@@ -16,6 +16,7 @@
 #include <memory>
 #include <utility>
 
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 #include "furuta/runtime/simulation/closed_loop.hpp"
 #include "furuta/runtime/estimation/estimators.hpp"
 #include "furuta/runtime/simulation/plant.hpp"
@@ -43,13 +44,13 @@ struct StateFeedbackLaw {
   /// entries or none, and the torque limit is finite and ≥ 0.
   void validate(int nx) const;
   /// @throws std::invalid_argument as validate(x.size()).
-  Eigen::VectorXd operator()(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd operator()(const ConstVectorRef& x) const;
 };
 
 /// The tracking law for x_d: u_ff = pinv(Γ)(I − Φ) x_d (lqr.hpp's tracking_feedforward).
 /// @throws std::invalid_argument for inconsistent sizes.
-StateFeedbackLaw tracking_law(const Eigen::MatrixXd& K, const Eigen::MatrixXd& Phi,
-                              const Eigen::MatrixXd& Gamma, const Eigen::VectorXd& x_d,
+StateFeedbackLaw tracking_law(const ConstMatrixRef& K, const ConstMatrixRef& Phi,
+                              const ConstMatrixRef& Gamma, const ConstVectorRef& x_d,
                               double torque_limit = 0.0);
 
 /// Ideal full-state feedback: reads the plant's true state (x̂ = x). For reference runs.

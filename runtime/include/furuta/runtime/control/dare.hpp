@@ -22,6 +22,8 @@
 
 #include <Eigen/Dense>
 
+#include "furuta/runtime/numerics/eigen_ref.hpp"
+
 namespace furuta {
 
 struct RiccatiSolution {
@@ -50,15 +52,14 @@ struct RiccatiOptions {
 /// @throws std::runtime_error if the doubling iteration does not converge within
 ///         options.max_iterations, or its result is not a stabilising PSD solution (e.g. a
 ///         unit-circle mode unobservable from Q).
-RiccatiSolution solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                           const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
+RiccatiSolution solve_dare(const ConstMatrixRef& A, const ConstMatrixRef& B,
+                           const ConstMatrixRef& Q, const ConstMatrixRef& R,
                            const RiccatiOptions& options = {});
 
 /// The relative DARE residual of a candidate X (formula above); 0 when every term is 0.
 /// @throws std::invalid_argument if the sizes do not match (as for solve_dare) or
 ///         R + BᵀXB is singular.
-double dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                     const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
-                     const Eigen::MatrixXd& X);
+double dare_residual(const ConstMatrixRef& A, const ConstMatrixRef& B, const ConstMatrixRef& Q,
+                     const ConstMatrixRef& R, const ConstMatrixRef& X);
 
 }  // namespace furuta

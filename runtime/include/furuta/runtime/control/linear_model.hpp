@@ -7,15 +7,14 @@
 
 #include "furuta/runtime/control/linearize.hpp"
 #include "furuta/runtime/model/model.hpp"
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 
 namespace furuta {
 
 class LinearModel final : public DynamicsModel {
  public:
   /// Linearises `model` (held by reference; it must outlive this) at (x, u).
-  LinearModel(const DynamicsModel& model, const Eigen::VectorXd& x, const Eigen::VectorXd& u);
-
-  const Linearization& linearization() const { return lin_; }
+  LinearModel(const DynamicsModel& model, const ConstVectorRef& x, const ConstVectorRef& u);
 
   std::string name() const override { return model_.name() + "_linear"; }
   int num_joints() const override { return model_.num_joints(); }

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "furuta/runtime/model/model.hpp"
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 
 namespace furuta {
 
@@ -34,13 +35,13 @@ struct LinearizeOptions {
 /// @throws std::invalid_argument if x does not have nx entries or u does not have nu.
 /// @throws std::invalid_argument if options.require_equilibrium and ‖f(x, u)‖∞ >
 ///         options.equilibrium_tolerance ("… is not an equilibrium: ‖f‖∞ = …").
-Linearization linearize(const DynamicsModel& model, const Eigen::VectorXd& x,
-                        const Eigen::VectorXd& u, const LinearizeOptions& options = {});
+Linearization linearize(const DynamicsModel& model, const ConstVectorRef& x,
+                        const ConstVectorRef& u, const LinearizeOptions& options = {});
 
 /// ‖f(x, u)‖∞, the distance of (x, u) from being an equilibrium in units of ẋ.
 /// @throws std::invalid_argument if x does not have nx entries or u does not have nu.
-double equilibrium_residual(const DynamicsModel& model, const Eigen::VectorXd& x,
-                            const Eigen::VectorXd& u);
+double equilibrium_residual(const DynamicsModel& model, const ConstVectorRef& x,
+                            const ConstVectorRef& u);
 
 /// A state with all velocities zero and joint angles given by `which`:
 ///  - "upright":  every joint angle 0;

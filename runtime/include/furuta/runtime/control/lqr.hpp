@@ -16,6 +16,7 @@
 #include <Eigen/Dense>
 
 #include "furuta/runtime/control/dare.hpp"
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 
 namespace furuta {
 
@@ -30,26 +31,25 @@ struct LqrResult {
 /// @throws std::invalid_argument for the argument errors of solve_dare (sizes, R not
 ///         symmetric positive definite, Q not symmetric PSD, (Φ, Γ) not stabilisable).
 /// @throws std::runtime_error if solve_dare does not converge.
-LqrResult dlqr(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-               const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
-               const RiccatiOptions& options = {});
+LqrResult dlqr(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma, const ConstMatrixRef& Q,
+               const ConstMatrixRef& R, const RiccatiOptions& options = {});
 
 /// Continuous-time LQR (see above).
 /// @throws std::invalid_argument for the argument errors of solve_care (sizes, R not
 ///         symmetric positive definite, Q not symmetric PSD, (F, G) not stabilisable).
 /// @throws std::runtime_error if solve_care does not converge.
-LqrResult lqr(const Eigen::MatrixXd& F, const Eigen::MatrixXd& G, const Eigen::MatrixXd& Q,
-              const Eigen::MatrixXd& R, const RiccatiOptions& options = {});
+LqrResult lqr(const ConstMatrixRef& F, const ConstMatrixRef& G, const ConstMatrixRef& Q,
+              const ConstMatrixRef& R, const RiccatiOptions& options = {});
 
 /// u_ff = pinv(Γ)(I − Φ) x_d (m), the minimum-norm least-squares solution of
 /// Γ u = (I − Φ) x_d (singular values below max(n, m) ε σ_max treated as zero).
 /// @throws std::invalid_argument if Φ is not n×n, Γ not n×m or x_d not of size n.
-Eigen::VectorXd tracking_feedforward(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-                                     const Eigen::VectorXd& x_d);
+Eigen::VectorXd tracking_feedforward(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma,
+                                     const ConstVectorRef& x_d);
 
 /// Eigenvalues of a square real matrix (real Schur form, Eigen::EigenSolver), in the
 /// solver's order; complex ones come in conjugate pairs.
 /// @throws std::invalid_argument if M is not square or has a non-finite entry.
-Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& M);
+Eigen::VectorXcd eigenvalues(const ConstMatrixRef& M);
 
 }  // namespace furuta

@@ -23,6 +23,8 @@
 #include <complex>
 #include <vector>
 
+#include "furuta/runtime/numerics/eigen_ref.hpp"
+
 namespace furuta {
 
 /// Ackermann's formula for single-input (A n×n, B n×1): K (1×n) with eig(A − BK) = poles.
@@ -31,7 +33,7 @@ namespace furuta {
 ///         under complex conjugation.
 /// @throws std::invalid_argument if (A, B) is not controllable: the numerical rank of 𝒞
 ///         (default tolerance, numerical_rank) is below n.
-Eigen::MatrixXd acker(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+Eigen::MatrixXd acker(const ConstMatrixRef& A, const ConstMatrixRef& B,
                       const std::vector<std::complex<double>>& poles);
 
 /// Robust pole placement (KNV method 0): K (m×n) with eig(A − BK) = poles.
@@ -46,7 +48,7 @@ Eigen::MatrixXd acker(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
 ///         with kPbhTolerance).
 /// @throws std::runtime_error if the eigenvector matrix X it builds is numerically singular
 ///         (rcond ≤ 1e-14), so that no reliable K exists for these poles.
-Eigen::MatrixXd place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+Eigen::MatrixXd place(const ConstMatrixRef& A, const ConstMatrixRef& B,
                       const std::vector<std::complex<double>>& poles);
 
 /// Observer gain L (n×p) with eig(A − LC) = poles, for A n×n and C p×n (p outputs):
@@ -55,7 +57,7 @@ Eigen::MatrixXd place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
 /// @throws std::invalid_argument if A is not square or C does not have n columns.
 /// @throws std::invalid_argument and std::runtime_error as place, with "outputs" for
 ///         "inputs" and (A, C) observable for (A, B) controllable.
-Eigen::MatrixXd observer_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
+Eigen::MatrixXd observer_gain(const ConstMatrixRef& A, const ConstMatrixRef& C,
                               const std::vector<std::complex<double>>& poles);
 
 }  // namespace furuta

@@ -33,12 +33,14 @@
 // Plücker transform is ᵏX_{k−1} = X_J(q_k) X_T(C_k) (Featherstone §4.2). All algorithms are
 // O(n) except the mass matrix (O(n²) for a chain) and kinetic_energy (O(n²), see below).
 //
-// Allocation: a RigidBodyModel holds all workspace. The methods taking Eigen::Ref outputs,
-// forward_kinematics(q, out) with a pre-sized `out`, the energies and state_derivative do not
-// touch the heap when given arguments of the right sizes that are plain vectors/matrices (a
-// Ref<const VectorXd> bound to an expression would make a temporary). The value-returning
-// overloads allocate their result. Methods are not thread-safe (shared workspace): use one
-// object per thread; objects are copyable.
+// Model and data (as in Pinocchio): a RigidBodyModel is immutable after construction and all
+// its methods are const, so one model may be shared by many threads; the workspace of the
+// recursions is a separate RigidBodyData, one per thread. The methods that take a
+// RigidBodyData and Eigen::Ref outputs, forward_kinematics(q, out) with a pre-sized `out`, the
+// energies and state_derivative do not touch the heap when given arguments of the right sizes
+// that are plain vectors/matrices (a Ref<const VectorXd> bound to an expression would make a
+// temporary). The value-returning overloads make their own RigidBodyData and allocate their
+// result.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -65,6 +67,27 @@ struct ChainKinematics {
   Eigen::Matrix3Xd coms;
 };
 
+class RigidBodyModel;
+
+/// The workspace of a RigidBodyModel's recursions (spatial transforms, velocities,
+/// accelerations, forces, articulated inertias, the mass matrix and its factorisation), sized
+/// for one model. Plain data: one per thread; copyable.
+struct RigidBodyData {
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+  explicit RigidBodyData(const RigidBodyModel& model);
+
+  std::vector<Eigen::Matrix3d> E;  ///< rotation of ᵏX_{k−1}
+  std::vector<Eigen::Vector3d> r;  ///< J_k's origin in J_{k−1}
+  std::vector<Vector6d> v, a, f, c, pA, U;
+  std::vector<Matrix6d> IA;
+  std::vector<double> D, uA;
+  Eigen::MatrixXd H;
+  Eigen::VectorXd rhs, Q, qws, qdws, qddws, uws;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  ChainKinematics kin;
+};
+
 class RigidBodyModel {
  public:
   using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -85,9 +108,6 @@ class RigidBodyModel {
   const Eigen::MatrixXd& input_matrix() const { return B_; }
   /// b, length n, viscous friction coefficients of the revolute rows.
   const Eigen::VectorXd& friction() const { return b_; }
-  /// Constant 6×6 spatial inertia of moving body k about the origin of J_k, in J_k:
-  /// [Ī  c×m; −c×m  m·1] with Ī the rotational inertia about the origin (Featherstone eq. 2.63).
-  const Matrix6d& body_inertia(int k) const { return inertia_[static_cast<std::size_t>(k)]; }
 
   // --- Kinematics -----------------------------------------------------------------------
   /// World transforms of all frames, joint axes and centres of mass at q (length n), by
@@ -99,64 +119,67 @@ class RigidBodyModel {
   /// H(q), n×n symmetric positive definite, by the Composite Rigid Body Algorithm
   /// (Featherstone table 6.2): Iᶜ_k = I_k + Σ ᵏ⁺¹X_kᵀ Iᶜ_{k+1} ᵏ⁺¹X_k, H_kk = Sᵀ Iᶜ_k S,
   /// H_jk = H_kj = Sᵀ (ᵏX_jᵀ Iᶜ_k S) for j < k.
-  void mass_matrix(const ConstVecRef& q, MatRef H);
-  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q);
+  void mass_matrix(RigidBodyData& d, const ConstVecRef& q, MatRef H) const;
+  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const;
 
   /// τ = H(q) q̈ + h(q, q̇) + [with_gravity] g(q), by recursive Newton–Euler (Featherstone
   /// table 5.1): outward v_k = X v_{k−1} + S q̇_k, a_k = X a_{k−1} + S q̈_k + v_k × S q̇_k with
   /// a_base = [0; 0, 0, g] (gravity as a fictitious base acceleration, or 0), f_k = I a_k +
   /// v_k ×* I v_k; inward τ_k = Sᵀ f_k, f_{k−1} += Xᵀ f_k. No friction.
-  void inverse_dynamics(const ConstVecRef& q, const ConstVecRef& qd, const ConstVecRef& qdd,
-                        bool with_gravity, VecRef tau);
+  void inverse_dynamics(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,
+                        const ConstVecRef& qdd, bool with_gravity, VecRef tau) const;
   Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                   const Eigen::VectorXd& qdd, bool with_gravity = true);
+                                   const Eigen::VectorXd& qdd, bool with_gravity = true) const;
 
   /// h(q, q̇) = RNEA with q̈ = 0 and no gravity (Coriolis and centrifugal torques).
-  void bias(const ConstVecRef& q, const ConstVecRef& qd, VecRef h);
-  Eigen::VectorXd bias(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+  void bias(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd, VecRef h) const;
+  Eigen::VectorXd bias(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
 
   /// g(q) = ∂U/∂q = RNEA with q̇ = q̈ = 0 and gravity.
-  void gravity(const ConstVecRef& q, VecRef g);
-  Eigen::VectorXd gravity(const Eigen::VectorXd& q);
+  void gravity(RigidBodyData& d, const ConstVecRef& q, VecRef g) const;
+  Eigen::VectorXd gravity(const Eigen::VectorXd& q) const;
 
   /// Q = B u − b∘q̇ (length n) for inputs u (length m).
   void generalized_forces(const ConstVecRef& qd, const ConstVecRef& u, VecRef Q) const;
 
   /// q̈ solving H q̈ = Q − h − g: H by CRBA, h + g by one RNEA pass, Cholesky (Eigen::LLT).
   /// Throws std::runtime_error if H is not positive definite (e.g. a massless chain).
-  void forward_dynamics(const ConstVecRef& q, const ConstVecRef& qd, const ConstVecRef& u,
-                        VecRef qdd);
+  void forward_dynamics(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,
+                        const ConstVecRef& u, VecRef qdd) const;
   Eigen::VectorXd forward_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                   const Eigen::VectorXd& u);
+                                   const Eigen::VectorXd& u) const;
 
   /// The same q̈ by the O(n) Articulated Body Algorithm (Featherstone table 7.1), with joint
   /// forces Q and gravity as the base acceleration. Throws std::runtime_error if an
   /// articulated joint inertia D_k = Sᵀ Iᴬ_k S is not positive.
-  void forward_dynamics_aba(const ConstVecRef& q, const ConstVecRef& qd, const ConstVecRef& u,
-                            VecRef qdd);
+  void forward_dynamics_aba(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,
+                            const ConstVecRef& u, VecRef qdd) const;
   Eigen::VectorXd forward_dynamics_aba(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                       const Eigen::VectorXd& u);
+                                       const Eigen::VectorXd& u) const;
 
   // --- Energies ---------------------------------------------------------------------
   /// T = ½ Σ_bodies (m v_c·v_c + ω·I_world ω), from the world velocities of each row body
   /// (ω = Σ_{j≤k} z_j q̇_j, v_c = Σ_{j≤k} z_j × (c − o_j) q̇_j from forward_kinematics, with
   /// I_world = R I Rᵀ), independently of H and of the spatial recursion. O(n·rows).
-  double kinetic_energy(const ConstVecRef& q, const ConstVecRef& qd);
+  double kinetic_energy(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd) const;
+  double kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
   /// U = Σ_bodies m g z_c (includes bodies fixed to the base, a constant).
-  double potential_energy(const ConstVecRef& q);
+  double potential_energy(RigidBodyData& d, const ConstVecRef& q) const;
+  double potential_energy(const Eigen::VectorXd& q) const;
 
   // --- State space ------------------------------------------------------------------
   /// ẋ = f(x, u) for x = [q_0, q̇_0, q_1, q̇_1, …] (2n), u (m): ẋ_{2k} = q̇_k,
   /// ẋ_{2k+1} = q̈_k from forward_dynamics (CRBA + Cholesky). Raw column vectors.
-  void state_derivative(const double* x, const double* u, double* xdot);
+  void state_derivative(RigidBodyData& d, const double* x, const double* u, double* xdot) const;
 
  private:
   void check(const char* fn, Eigen::Index got, Eigen::Index want) const;
-  void update_transforms(const ConstVecRef& q);  // fills E_, r_ (ᵏX_{k−1})
-  // Kernels on the current transforms; null qd / qdd mean zero.
-  void rnea(const double* qd, const double* qdd, bool with_gravity, double* tau);
-  void crba(MatRef H);
-  void aba(const double* qd, const double* tau, double* qdd);
+  void update_transforms(RigidBodyData& d, const ConstVecRef& q) const;  // fills d.E, d.r
+  // Kernels on the current transforms in d; null qd / qdd mean zero.
+  void rnea(RigidBodyData& d, const double* qd, const double* qdd, bool with_gravity,
+            double* tau) const;
+  void crba(RigidBodyData& d, MatRef H) const;
+  void aba(RigidBodyData& d, const double* qd, const double* tau, double* qdd) const;
 
   DhTable chain_;
   int n_ = 0;
@@ -168,16 +191,6 @@ class RigidBodyModel {
   std::vector<Eigen::Matrix3d> Ct_;
   std::vector<Eigen::Vector3d> cp_;
   std::vector<Matrix6d> inertia_;  // per moving body, in J_k
-  // Workspace.
-  std::vector<Eigen::Matrix3d> E_;  // rotation of ᵏX_{k−1}
-  std::vector<Eigen::Vector3d> r_;  // J_k's origin in J_{k−1}
-  std::vector<Vector6d> v_, a_, f_, c_, pA_, U_;
-  std::vector<Matrix6d> IA_;
-  std::vector<double> D_, uA_;
-  Eigen::MatrixXd H_;
-  Eigen::VectorXd rhs_, Q_, qws_, qdws_, qddws_, uws_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  ChainKinematics kin_;
 };
 
 }  // namespace furuta

@@ -31,6 +31,7 @@
 #include <memory>
 
 #include "furuta/runtime/estimation/estimators.hpp"
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 #include "furuta/runtime/numerics/expm.hpp"
 #include "furuta/runtime/estimation/kalman.hpp"
 #include "furuta/runtime/model/model.hpp"
@@ -53,14 +54,13 @@ class ExtendedKalmanFilter final : public StateEstimator {
   /// @throws std::invalid_argument for a sample period that is not positive and finite,
   /// rk4_substeps < 1, sizes other than those above, W or P̄(0) not symmetric positive
   /// semidefinite, or V not symmetric positive definite.
-  ExtendedKalmanFilter(const DynamicsModel& model, const Eigen::MatrixXd& D,
-                       const Eigen::MatrixXd& W, const Eigen::MatrixXd& V,
-                       const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0,
+  ExtendedKalmanFilter(const DynamicsModel& model, const ConstMatrixRef& D, const ConstMatrixRef& W,
+                       const ConstMatrixRef& V, const ConstVectorRef& x0, const ConstMatrixRef& P0,
                        const EkfOptions& options = EkfOptions());
 
   std::string name() const override { return "ExtendedKalmanFilter"; }
   /// Starts over from x̄ = x0, P̄ = P0. @throws std::invalid_argument as the constructor.
-  void reset(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0);
+  void reset(const ConstVectorRef& x0, const ConstMatrixRef& P0);
 
   const Eigen::VectorXd& estimate() const override { return x_hat_; }
   const Eigen::VectorXd& prediction() const override { return x_bar_; }
@@ -82,16 +82,16 @@ class ExtendedKalmanFilter final : public StateEstimator {
 
   /// The state prediction of this filter's variant from (x, u), without changing the filter
   /// (allocates; for analysis and tests). @throws std::invalid_argument for wrong sizes.
-  Eigen::VectorXd propagate(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const;
+  Eigen::VectorXd propagate(const ConstVectorRef& x, const ConstVectorRef& u) const;
 
  private:
-  const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) override;
-  void do_predict(const Eigen::VectorXd& u) override;
+  const Eigen::VectorXd& do_correct(const ConstVectorRef& y) override;
+  void do_predict(const ConstVectorRef& u) override;
   // f, F̂, Ĝ, Φ̂, Γ̂ at (x, u) into f_, F_, G_, Phi_, Gamma_, and Γ̂0 f into g0f_ when
   // with_state is set.
-  void linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u, bool with_state);
+  void linearize(const ConstVectorRef& x, const ConstVectorRef& u, bool with_state);
   // x_out = RK4 integration over T from x (x_out may not alias x).
-  void integrate(const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& x_out);
+  void integrate(const ConstVectorRef& x, const ConstVectorRef& u, Eigen::VectorXd& x_out);
 
   const DynamicsModel& model_;
   EkfOptions options_;

@@ -8,7 +8,7 @@
 // selects the measured angles (PlantSpec::measurement_matrix).
 //
 // One sample of an estimator in a control loop, in the thesis's order:
-//   const VectorXd& x_hat = est.correct(y);  // measurement update with y(k)
+//   const ConstVectorRef& x_hat = est.correct(y);  // measurement update with y(k)
 //   u = −K x_hat;                            // control from the estimate
 //   est.predict(u);                          // time update: x̄(k+1)
 // correct() returns the estimate to control with at sample k: x̂(k) for the filters (the
@@ -21,6 +21,8 @@
 
 #include <string>
 #include <vector>
+
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 
 namespace furuta {
 
@@ -36,11 +38,11 @@ class StateEstimator {
   /// Measurement update with y(k) (ny entries); returns the estimate for control at sample k.
   /// @throws std::invalid_argument for a wrong size of y.
   /// @throws std::logic_error when the previous call was correct() too.
-  const Eigen::VectorXd& correct(const Eigen::VectorXd& y);
+  const Eigen::VectorXd& correct(const ConstVectorRef& y);
   /// Time update with the input u(k) held over the sample (nu entries): forms x̄(k+1).
   /// @throws std::invalid_argument for a wrong size of u.
   /// @throws std::logic_error unless the previous call was correct().
-  void predict(const Eigen::VectorXd& u);
+  void predict(const ConstVectorRef& u);
 
   /// The estimate returned by the last correct() (x̂(k), or x̄(k) for the predictive
   /// estimator); before the first correct(), the initial prediction.
@@ -50,8 +52,8 @@ class StateEstimator {
 
  protected:
   StateEstimator(int nx, int ny, int nu);
-  virtual const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) = 0;
-  virtual void do_predict(const Eigen::VectorXd& u) = 0;
+  virtual const Eigen::VectorXd& do_correct(const ConstVectorRef& y) = 0;
+  virtual void do_predict(const ConstVectorRef& u) = 0;
   /// Lets a derived reset() start over with correct().
   void restart() { corrected_ = false; }
 
@@ -74,23 +76,5 @@ Eigen::MatrixXd sensor_covariance(double sigma_v, const std::vector<long>& count
 /// W = σ_w² I (nu×nu): independent actuator disturbances of standard deviation σ_w (N·m).
 /// @throws std::invalid_argument for σ_w < 0 or non-finite, or nu < 1.
 Eigen::MatrixXd actuator_covariance(double sigma_w, int nu = 1);
-
-namespace detail {
-// Argument checks with the project's messages ("<where>: wrong size of <what>: expected
-// r×c, got r'×c'"), shared by the estimators.
-void check_size(const Eigen::MatrixXd& M, Eigen::Index rows, Eigen::Index cols,
-                const char* where, const char* what);
-void check_size(const Eigen::VectorXd& v, Eigen::Index n, const char* where, const char* what);
-// Symmetric and positive semidefinite (definite if `definite`), to a relative tolerance.
-void check_covariance(const Eigen::MatrixXd& M, bool definite, const char* where,
-                      const char* what);
-// M ← (M + Mᵀ)/2 in place, without a temporary.
-void symmetrize(Eigen::MatrixXd& M);
-// A Kalman filter's reset: checks x0 (nx) and the covariance P0 (nx×nx, semidefinite), then
-// x̄ = x̂ = x0 and P̄ = P̂ = (P0 + P0ᵀ)/2.
-void start_filter(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0, Eigen::Index nx,
-                  const char* where, Eigen::VectorXd& x_bar, Eigen::VectorXd& x_hat,
-                  Eigen::MatrixXd& P_bar, Eigen::MatrixXd& P_hat);
-}  // namespace detail
 
 }  // namespace furuta

@@ -22,6 +22,7 @@
 #pragma once
 
 #include "furuta/runtime/estimation/estimators.hpp"
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 
 namespace furuta {
 
@@ -31,12 +32,12 @@ class KalmanCorrector {
  public:
   /// @throws std::invalid_argument when D is empty or V is not ny×ny, symmetric and
   /// positive definite.
-  KalmanCorrector(const Eigen::MatrixXd& D, const Eigen::MatrixXd& V);
+  KalmanCorrector(const ConstMatrixRef& D, const ConstMatrixRef& V);
 
   /// x̂ = x̄ + Lc (y − D x̄), P̂ in Joseph form (sizes as above; unchecked, for the filters).
   /// @throws std::runtime_error when S = D P̄ Dᵀ + V is not numerically positive definite.
-  void correct(const Eigen::VectorXd& x_bar, const Eigen::MatrixXd& P_bar,
-               const Eigen::VectorXd& y, Eigen::VectorXd& x_hat, Eigen::MatrixXd& P_hat);
+  void correct(const ConstVectorRef& x_bar, const ConstMatrixRef& P_bar, const ConstVectorRef& y,
+               Eigen::VectorXd& x_hat, Eigen::MatrixXd& P_hat);
   /// Gain of the last correct().
   const Eigen::MatrixXd& gain() const { return Lc_; }
   /// y − D x̄ of the last correct().
@@ -63,14 +64,13 @@ class KalmanFilter final : public StateEstimator {
   /// @throws std::invalid_argument when Φ is not square, a size differs from those above,
   /// W or P̄(0) is not symmetric positive semidefinite, or V is not symmetric positive
   /// definite.
-  KalmanFilter(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-               const Eigen::MatrixXd& D, const Eigen::MatrixXd& W, const Eigen::MatrixXd& V,
-               const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0,
-               const Eigen::MatrixXd& Gamma_w = Eigen::MatrixXd());
+  KalmanFilter(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma, const ConstMatrixRef& D,
+               const ConstMatrixRef& W, const ConstMatrixRef& V, const ConstVectorRef& x0,
+               const ConstMatrixRef& P0, const ConstMatrixRef& Gamma_w = Eigen::MatrixXd());
 
   std::string name() const override { return "KalmanFilter"; }
   /// Starts over from x̄ = x0, P̄ = P0. @throws std::invalid_argument as the constructor.
-  void reset(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0);
+  void reset(const ConstVectorRef& x0, const ConstMatrixRef& P0);
 
   const Eigen::VectorXd& estimate() const override { return x_hat_; }
   const Eigen::VectorXd& prediction() const override { return x_bar_; }
@@ -88,8 +88,8 @@ class KalmanFilter final : public StateEstimator {
   const Eigen::MatrixXd& process_noise() const { return Qd_; }
 
  private:
-  const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) override;
-  void do_predict(const Eigen::VectorXd& u) override;
+  const Eigen::VectorXd& do_correct(const ConstVectorRef& y) override;
+  void do_predict(const ConstVectorRef& u) override;
 
   Eigen::MatrixXd Phi_, Gamma_, Qd_;
   KalmanCorrector corrector_;
@@ -110,23 +110,23 @@ struct SteadyStateKalman {
 /// @throws std::invalid_argument for the size and covariance conditions of KalmanFilter, and
 /// whatever solve_dare throws (e.g. when (Φᵀ, Dᵀ) is not stabilisable, i.e. (Φ, D) not
 /// detectable).
-SteadyStateKalman steady_state_kalman(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-                                      const Eigen::MatrixXd& D, const Eigen::MatrixXd& W,
-                                      const Eigen::MatrixXd& V,
-                                      const Eigen::MatrixXd& Gamma_w = Eigen::MatrixXd());
+SteadyStateKalman steady_state_kalman(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma,
+                                      const ConstMatrixRef& D, const ConstMatrixRef& W,
+                                      const ConstMatrixRef& V,
+                                      const ConstMatrixRef& Gamma_w = Eigen::MatrixXd());
 
 /// Kalman filter with the constant steady-state gain: x̂ = x̄ + Lc (y − D x̄),
 /// x̄(k+1) = Φ x̂ + Γ u. Its covariances are the constants P̄∞ and P̂∞.
 class SteadyStateKalmanFilter final : public StateEstimator {
  public:
   /// @throws as steady_state_kalman, and std::invalid_argument for a wrong size of x0.
-  SteadyStateKalmanFilter(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-                          const Eigen::MatrixXd& D, const Eigen::MatrixXd& W,
-                          const Eigen::MatrixXd& V, const Eigen::VectorXd& x0,
-                          const Eigen::MatrixXd& Gamma_w = Eigen::MatrixXd());
+  SteadyStateKalmanFilter(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma,
+                          const ConstMatrixRef& D, const ConstMatrixRef& W, const ConstMatrixRef& V,
+                          const ConstVectorRef& x0,
+                          const ConstMatrixRef& Gamma_w = Eigen::MatrixXd());
 
   std::string name() const override { return "SteadyStateKalmanFilter"; }
-  void reset(const Eigen::VectorXd& x0);
+  void reset(const ConstVectorRef& x0);
 
   const Eigen::VectorXd& estimate() const override { return x_hat_; }
   const Eigen::VectorXd& prediction() const override { return x_bar_; }
@@ -137,8 +137,8 @@ class SteadyStateKalmanFilter final : public StateEstimator {
   const Eigen::VectorXd& innovation() const { return e_; }
 
  private:
-  const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) override;
-  void do_predict(const Eigen::VectorXd& u) override;
+  const Eigen::VectorXd& do_correct(const ConstVectorRef& y) override;
+  void do_predict(const ConstVectorRef& u) override;
 
   Eigen::MatrixXd Phi_, Gamma_, D_;
   SteadyStateKalman ss_;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "furuta/runtime/estimation/estimators.hpp"
+#include "furuta/runtime/numerics/eigen_ref.hpp"
 
 namespace furuta {
 
@@ -20,14 +21,13 @@ class LuenbergerEstimator final : public StateEstimator {
  public:
   /// @throws std::invalid_argument when Φ is not square or empty, or Γ, D, Lp, x̄(0) do not
   /// have the sizes above, or any entry is not finite.
-  LuenbergerEstimator(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Gamma,
-                      const Eigen::MatrixXd& D, const Eigen::MatrixXd& Lp,
-                      const Eigen::VectorXd& x0);
+  LuenbergerEstimator(const ConstMatrixRef& Phi, const ConstMatrixRef& Gamma,
+                      const ConstMatrixRef& D, const ConstMatrixRef& Lp, const ConstVectorRef& x0);
 
   std::string name() const override { return "LuenbergerEstimator"; }
   /// Starts over from x̄ = x0 (next call: correct()). @throws std::invalid_argument for a
   /// wrong size.
-  void reset(const Eigen::VectorXd& x0);
+  void reset(const ConstVectorRef& x0);
 
   const Eigen::VectorXd& estimate() const override { return x_bar_; }
   const Eigen::VectorXd& prediction() const override { return x_bar_; }
@@ -38,8 +38,8 @@ class LuenbergerEstimator final : public StateEstimator {
   const Eigen::MatrixXd& gain() const { return Lp_; }
 
  private:
-  const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) override;
-  void do_predict(const Eigen::VectorXd& u) override;
+  const Eigen::VectorXd& do_correct(const ConstVectorRef& y) override;
+  void do_predict(const ConstVectorRef& u) override;
 
   Eigen::MatrixXd Phi_, Gamma_, D_, Lp_;
   Eigen::VectorXd x_bar_, e_, tmp_;

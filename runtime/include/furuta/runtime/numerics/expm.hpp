@@ -11,13 +11,15 @@
 
 #include <Eigen/Dense>
 
+#include "furuta/runtime/numerics/eigen_ref.hpp"
+
 namespace furuta {
 
 /// e^A for a square A (n×n, n ≥ 0; a 0×0 A gives a 0×0 result). Cost ≈ (6 to 8) n³ flops
 /// plus n³ per squaring, s = max(0, ⌈log₂(‖A‖₁/θ₁₃)⌉) squarings.
 /// @throws std::invalid_argument if A is not square.
 /// @throws std::invalid_argument if an entry of A is not finite (NaN or ±∞).
-Eigen::MatrixXd expm(const Eigen::MatrixXd& A);
+Eigen::MatrixXd expm(const ConstMatrixRef& A);
 
 /// The same e^A, for repeated use at one size without heap allocation (e.g. once per EKF
 /// step): the temporaries are allocated by the constructor and reused.
@@ -26,7 +28,7 @@ class ExpmWorkspace {
   explicit ExpmWorkspace(Eigen::Index n);
   Eigen::Index size() const { return n_; }
   /// E = e^A with A and E n×n; E must not alias A. Does not check A (see expm()).
-  void compute(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::Ref<Eigen::MatrixXd> E);
+  void compute(const ConstMatrixRef& A, Eigen::Ref<Eigen::MatrixXd> E);
 
  private:
   Eigen::Index n_;

@@ -1,4 +1,4 @@
-// The studies of the thesis (ch. 2, SEED_NOTES §4) as named, reproducible scenarios, for
+// The studies of the thesis (ch. 2) as named, reproducible scenarios, for
 // any model of the Furuta family (joint 0 the actuated arm, the others pendulum links,
 // θ = 0 upright). Each scenario builds its controller and estimator from the model —
 // linearisation about upright, ZOH with the sample period, discrete LQR, estimator — runs

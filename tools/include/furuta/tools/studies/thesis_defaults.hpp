@@ -1,4 +1,4 @@
-// The thesis's design choices as defaults (SEED_NOTES §4), shared by the scenarios and the
+// The thesis's design choices as defaults (ch. 2), shared by the scenarios and the
 // exported controller.
 #pragma once
 
