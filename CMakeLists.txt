@@ -29,6 +29,15 @@ set(FURUTA_WARNINGS -Wall -Wextra -Wpedantic)
 
 include(cmake/FurutaGenerate.cmake)
 
+# furuta::firmware_controller — the header-only controller of firmware/include/furuta/firmware/
+# (dependency-free C++17): the runtime calls its swing-up and supervisor, the controller
+# export writes it beside the generated code.
+add_library(furuta_firmware_controller INTERFACE)
+add_library(furuta::firmware_controller ALIAS furuta_firmware_controller)
+target_include_directories(furuta_firmware_controller INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/firmware/include>)
+target_compile_features(furuta_firmware_controller INTERFACE cxx_std_17)
+
 add_subdirectory(runtime)   # furuta::runtime: Eigen, SUNDIALS
 add_subdirectory(modeler)   # furuta::modeler: GiNaC, yaml-cpp
 add_subdirectory(tools)     # furuta::tools and the furuta command: both of the above

@@ -29,6 +29,7 @@ install(TARGETS furuta_runtime furuta_modeler furuta_tools ${FURUTA_SHIPPED_MODE
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/furuta/runtime
                   ${PROJECT_SOURCE_DIR}/modeler/include/furuta/modeler
                   ${PROJECT_SOURCE_DIR}/tools/include/furuta/tools
+                  ${PROJECT_SOURCE_DIR}/firmware/include/furuta/firmware
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/furuta
   FILES_MATCHING PATTERN "*.hpp")
 foreach(model IN LISTS FURUTA_SHIPPED_MODELS)

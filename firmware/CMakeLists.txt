@@ -41,7 +41,8 @@ if(NOT FURUTA_GENERATED_DIR)
 endif()
 set(gen "${FURUTA_GENERATED_DIR}")
 set(name "${FURUTA_MODEL_NAME}")
-foreach(f IN ITEMS ${name}.hpp ${name}.cpp ${name}_controller.hpp ${name}_controller.cpp)
+foreach(f IN ITEMS ${name}.hpp ${name}.cpp ${name}_controller.hpp ${name}_controller.cpp
+                  furuta/firmware/controller.hpp)
   if(NOT EXISTS "${gen}/${f}")
     message(FATAL_ERROR "${gen}/${f} not found: generate it with "
                         "`furuta generate SPEC --controller -o ${gen}`")

@@ -5,13 +5,18 @@ file(GLOB FURUTA_MODELER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/s
 # The files of templates/ are compiled into the modeler, so the furuta command is
 # self-contained; a template edit rebuilds it (and, through it, every generated model).
 file(GLOB FURUTA_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*.in.*)
+# The header-only firmware controller is embedded as text too (the controller export writes
+# it beside the generated files); the modeler does not include it.
+file(GLOB FURUTA_FIRMWARE_HEADERS CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/firmware/include/furuta/firmware/*.hpp)
 set(FURUTA_EMBEDDED_TEMPLATES ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp)
 add_custom_command(
   OUTPUT ${FURUTA_EMBEDDED_TEMPLATES}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${FURUTA_EMBEDDED_TEMPLATES}
-          "-DTEMPLATES=${FURUTA_TEMPLATE_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
-  DEPENDS ${FURUTA_TEMPLATE_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
-  COMMENT "Embedding templates/"
+          "-DTEMPLATES=${FURUTA_TEMPLATE_FILES}"
+          "-DFIRMWARE_HEADERS=${FURUTA_FIRMWARE_HEADERS}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
+  DEPENDS ${FURUTA_TEMPLATE_FILES} ${FURUTA_FIRMWARE_HEADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
+  COMMENT "Embedding templates/ and the firmware controller headers"
   VERBATIM)
 
 add_library(furuta_modeler ${FURUTA_MODELER_SOURCES} ${FURUTA_EMBEDDED_TEMPLATES})

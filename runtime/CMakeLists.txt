@@ -7,6 +7,7 @@ add_library(furuta::runtime ALIAS furuta_runtime)
 set_target_properties(furuta_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME furuta_runtime)
 target_include_directories(furuta_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/firmware/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(furuta_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(furuta_runtime

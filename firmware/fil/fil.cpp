@@ -7,6 +7,7 @@
 #include FURUTA_FIL_MODEL_HEADER
 #include FURUTA_FIL_CONTROLLER_HEADER
 #include "fil_platform.hpp"
+#include "furuta/firmware/conventions.hpp"
 
 namespace furuta_fil {
 namespace {
@@ -27,7 +28,7 @@ constexpr std::uint32_t kSeed = 0x2545f491u;
 
 // Joint angle at count 0: the hanging rest position (arm 0, first pendulum link π, further
 // links 0 relative to it).
-constexpr float zero_angle(int j) { return j == 1 ? kPi : 0.0f; }
+constexpr float zero_angle(int j) { return j == furuta::firmware::kLinkJoint ? kPi : 0.0f; }
 
 // xorshift32 (Marsaglia): the same numbers everywhere; uniform in [−1, 1) from the bits.
 struct Noise {
@@ -144,7 +145,7 @@ int run() noexcept {
 
   Noise noise;
   float x[NX] = {};
-  x[2] = kPi;  // hanging at rest
+  x[furuta::firmware::kLinkAngle] = kPi;  // hanging at rest
   ctl::reset(controller);
   long stack_most = -1;
   float first_balance = -1.0f;
@@ -176,7 +177,7 @@ int run() noexcept {
     for (int s = 0; s < kSubsteps; ++s) rk4(x, torque, kH);
   }
 
-  const float angle = std::fabs(wrap(x[2]));
+  const float angle = std::fabs(wrap(x[furuta::firmware::kLinkAngle]));
   const bool balanced = mode == ctl::Mode::kBalance && angle < kBalancedAngle;
   line.put(balanced ? "# result: balanced" : "# result: NOT balanced");
   line.put(": mode ");

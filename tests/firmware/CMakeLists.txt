@@ -13,6 +13,9 @@
 #   firmware_qemu            the FIL image under QEMU: exit status 0 = ended balanced
 #   firmware_fil_compare     QEMU's trajectory against the host's, within 1e-5 absolute
 #   firmware_size            flash ≤ 16 KiB, RAM (static + measured stack of a step) ≤ 2 KiB
+# The header-only controller's own unit tests (firmware/include/furuta/firmware/).
+add_subdirectory(controller)
+
 set(fw_source "${PROJECT_SOURCE_DIR}/firmware")
 set(fil_duration 10)  # simulated seconds, the same on both sides
 

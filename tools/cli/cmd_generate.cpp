@@ -40,10 +40,11 @@ int run_generate(const GenerateOptions& o) {
                                        {c.model.source_name, c.model.source},
                                        {c.controller.header_name, c.controller.header},
                                        {c.controller.source_name, c.controller.source}});
+    write_files_atomically(o.out_dir + "/furuta/firmware", c.firmware_headers);
     if (!o.quiet)
       std::cout << "wrote " << o.out_dir << "/" << c.controller.header_name << ", "
                 << c.controller.source_name << ", " << c.model.header_name << " and "
-                << c.model.source_name << "\n";
+                << c.model.source_name << " (and the controller's headers in furuta/firmware/)\n";
     return 0;
   }
   const GeneratedFiles files = generate_cpp(spec, emit);

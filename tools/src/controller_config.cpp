@@ -64,24 +64,26 @@ class Reader {
       if (const YamlEntry* l = m.find("law")) {
         const std::string s = m.text("law");
         if (s != "thesis" && s != "astrom") ctx_.fail(l->value_at, m.path("law"), "thesis or astrom", detail::describe(l->value));
-        c.swing_up_law = s == "thesis" ? ControllerConfig::SwingUpLaw::kThesis : ControllerConfig::SwingUpLaw::kAstrom;
-        c.swing_up_gain = default_swing_up_gain(c.swing_up_law);
+        c.swing_up.law = s == "thesis" ? ControllerConfig::SwingUpLaw::kThesis : ControllerConfig::SwingUpLaw::kAstrom;
+        c.swing_up.gain = default_swing_up_gain(c.swing_up.law);
       }
-      c.swing_up_gain = positive(m, "gain", c.swing_up_gain);
-      c.acceleration_limit = positive(m, "acceleration_limit", c.acceleration_limit);
-      c.centering_frequency = non_negative(m, "centering_frequency", c.centering_frequency);
-      c.centering_damping = non_negative(m, "centering_damping", c.centering_damping);
+      firmware::SwingUpConfig& su = c.swing_up;
+      su.gain = positive(m, "gain", su.gain);
+      su.acceleration_limit = positive(m, "acceleration_limit", su.acceleration_limit);
+      su.centering_frequency = non_negative(m, "centering_frequency", su.centering_frequency);
+      su.centering_damping = non_negative(m, "centering_damping", su.centering_damping);
     }
     if (const YamlEntry* e = root.find("switch")) {
       const YamlMap m(ctx_, *e, "switch", {"catch_angle", "catch_speed", "release_angle", "smoothing_time"},
                       "the switching thresholds");
-      c.catch_angle = positive(m, "catch_angle", c.catch_angle);
-      c.catch_speed = positive(m, "catch_speed", c.catch_speed);
-      c.release_angle = positive(m, "release_angle", c.release_angle);
-      c.smoothing_time = non_negative(m, "smoothing_time", c.smoothing_time);
-      if (c.release_angle <= c.catch_angle)
+      firmware::SupervisorConfig& sw = c.supervisor;
+      sw.catch_angle = positive(m, "catch_angle", sw.catch_angle);
+      sw.catch_speed = positive(m, "catch_speed", sw.catch_speed);
+      sw.release_angle = positive(m, "release_angle", sw.release_angle);
+      sw.smoothing_time = non_negative(m, "smoothing_time", sw.smoothing_time);
+      if (sw.release_angle <= sw.catch_angle)
         ctx_.fail(m.find("release_angle") ? m.find("release_angle")->value_at : m.where(), m.path("release_angle"), "a release angle larger than the catch angle (hysteresis)",
-                  std::to_string(c.release_angle) + " <= " + std::to_string(c.catch_angle));
+                  std::to_string(sw.release_angle) + " <= " + std::to_string(sw.catch_angle));
     }
     if (const YamlEntry* e = root.find("safety")) {
       const YamlMap m(ctx_, *e, "safety", {"on_leaving_window", "dead_band_counts", "max_speed"},
@@ -142,10 +144,6 @@ class Reader {
 }  // namespace
 
 ControllerConfig default_controller_config() { return ControllerConfig{}; }
-
-double default_swing_up_gain(ControllerConfig::SwingUpLaw law) {
-  return law == ControllerConfig::SwingUpLaw::kThesis ? 0.8 : 100.0;
-}
 
 ControllerConfig parse_controller_config(const std::string& text, const std::string& filename) {
   return Reader(text, filename).read();

@@ -1,17 +1,28 @@
 #include "furuta/tools/controller_export.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "furuta/tools/tape_export.hpp"
+#include "furuta/firmware/conventions.hpp"
 #include "furuta/runtime/control/c2d.hpp"
 #include "furuta/runtime/estimation/estimators.hpp"
 #include "furuta/runtime/control/linearize.hpp"
 #include "furuta/runtime/control/lqr.hpp"
+#include "furuta/runtime/control/swingup.hpp"
 #include "furuta/tools/studies/thesis_defaults.hpp"
 #include "furuta/modeler/template_engine.hpp"
 
 namespace furuta {
+
+// The header-only controller's files (firmware/include/furuta/firmware/), embedded in the
+// modeler's library as text by cmake/EmbedTemplates.cmake.
+const std::vector<std::pair<std::string, std::string>>& embedded_firmware_headers();
+
 namespace {
 
 [[noreturn]] void reject(const ModelSpec& spec, const std::string& key, const std::string& expected,
@@ -78,14 +89,19 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
   }
   const LqrResult lqr = dlqr(d.Phi, d.Gamma, Q, Eigen::MatrixXd::Identity(1, 1) * cfg.r);
 
-  // Energies of the swing-up: U_h with the first pendulum link horizontal, E_d above it.
-  Eigen::VectorXd horizontal = up;
-  horizontal[2] = M_PI / 2;
-  const double U_h = model.potential(horizontal), E_d = model.potential(up) - U_h;
-  Eigen::MatrixXd H(nq, nq);
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nq);
-  model.mass_matrix(q0.data(), H.data());  // symmetric: row- or column-major alike
-  const double kappa = H(1, 0);
+  // The swing-up on this model: its energies U_h, E_d, the coupling κ and the terms it
+  // computes with, as the runtime's law (the same code) has them.
+  SwingUpConfig swing_up_config;
+  static_cast<firmware::SwingUpConfig&>(swing_up_config) = cfg.swing_up;
+  swing_up_config.torque_limit = umax;
+  std::optional<SwingUpLaw> swing_up;
+  try {
+    swing_up.emplace(model, swing_up_config);
+  } catch (const std::invalid_argument& e) {
+    reject(spec, "dh", "a pendulum the swing-up can drive", e.what());
+  }
+  const firmware::SwingUpTerms<double>& terms = swing_up->terms();
+  const double E_d = terms.target_energy, kappa = swing_up->coupling();
 
   std::vector<double> K(lqr.K.data(), lqr.K.data() + nx), V, zero;
   std::vector<std::string> counts, measured;
@@ -101,11 +117,13 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
                       std::to_string(ny) + " angles (one per sensor)", std::to_string(cfg.zero_angles.size()));
     zero = cfg.zero_angles;
   } else {
-    for (const SensorSpec& s : plant.sensors) zero.push_back(s.joint == 1 ? M_PI : 0.0);
+    for (const SensorSpec& s : plant.sensors) zero.push_back(s.joint == firmware::kLinkJoint ? M_PI : 0.0);
   }
   const bool motor = plant.actuator->motor.has_value();
   const MotorSpec m = motor ? *plant.actuator->motor : MotorSpec{};
-  const bool thesis_law = cfg.swing_up_law == ControllerConfig::SwingUpLaw::kThesis;
+  const bool thesis_law = !terms.astrom;
+  const firmware::SwingUpConfig& su = cfg.swing_up;
+  const firmware::SupervisorConfig& sw = cfg.supervisor;
 
   ControllerFiles out;
   EmitOptions model_options;
@@ -129,21 +147,22 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
   }()) << "), R = " << fmt(cfg.r) << ")\n"
           << "//   EKF: sigma_v = " << fmt(cfg.sensor_noise) << " rad, sigma_w = " << fmt(cfg.actuator_noise)
           << " N m, P0 = " << fmt(cfg.initial_variance) << " I\n"
-          << "//   swing-up: " << (thesis_law ? "thesis law, gain " + fmt(cfg.swing_up_gain) + " N m"
-                         : "Astrom-Furuta law, gain " + fmt(cfg.swing_up_gain) +
-                               " rad/s^2, limit " + fmt(cfg.acceleration_limit) + " rad/s^2, centering " +
-                               fmt(cfg.centering_frequency) + " rad/s, damping " + fmt(cfg.centering_damping))
+          << "//   swing-up: " << (thesis_law ? "thesis law, gain " + fmt(su.gain) + " N m"
+                         : "Astrom-Furuta law, gain " + fmt(su.gain) +
+                               " rad/s^2, limit " + fmt(su.acceleration_limit) + " rad/s^2, centering " +
+                               fmt(su.centering_frequency) + " rad/s, damping " + fmt(su.centering_damping))
           << ", E_d = " << fmt(E_d) << " J, kappa = " << fmt(kappa)
           << "; torque limit " << fmt(umax) << " N m\n"
-          << "//   switch: catch below " << fmt(cfg.catch_angle) << " rad and " << fmt(cfg.catch_speed)
-          << " rad/s, release beyond " << fmt(cfg.release_angle) << " rad ("
+          << "//   switch: catch below " << fmt(sw.catch_angle) << " rad and " << fmt(sw.catch_speed)
+          << " rad/s, release beyond " << fmt(sw.release_angle) << " rad ("
           << (cfg.off_on_leaving_window ? "motor off" : "swing up again") << "), smoothing "
-          << fmt(cfg.smoothing_time) << " s";
+          << fmt(sw.smoothing_time) << " s";
   v.text["BANNER"] = banner;
   v.text["CONSTANTS_SUMMARY"] = summary.str();
   v.text["NAME"] = spec.name;
   v.text["NAMESPACE"] = base + "_controller";
   v.text["HEADER"] = base + "_controller.hpp";
+  v.text["HEADER_SOURCE"] = base + "_controller.cpp";
   v.text["MODEL_HEADER"] = out.model.header_name;
   v.text["MODEL_NAMESPACE"] = base;
   std::string guard = "FURUTA_GENERATED_";
@@ -161,18 +180,18 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
   v.text["V_DIAG"] = list(V, fp32);
   v.text["W"] = lit(cfg.actuator_noise * cfg.actuator_noise, fp32);
   v.text["P0"] = lit(cfg.initial_variance, fp32);
-  v.text["U_H"] = lit(U_h, fp32);
-  v.text["E_D"] = lit(E_d, fp32);
-  v.text["ASTROM_LAW"] = thesis_law ? "false" : "true";
-  v.text["ACCEL_LIMIT"] = lit(cfg.acceleration_limit, fp32);
-  v.text["CENTER_K"] = lit(cfg.centering_frequency * cfg.centering_frequency, fp32);
-  v.text["CENTER_D"] = lit(2 * cfg.centering_damping * cfg.centering_frequency, fp32);
-  v.text["PUMP_SIGN"] = lit(kappa >= 0 ? 1.0 : -1.0, fp32);
-  v.text["SWING_GAIN"] = lit(cfg.swing_up_gain, fp32);
-  v.text["CATCH_ANGLE"] = lit(cfg.catch_angle, fp32);
-  v.text["CATCH_SPEED"] = lit(cfg.catch_speed, fp32);
-  v.text["RELEASE_ANGLE"] = lit(cfg.release_angle, fp32);
-  v.text["SMOOTHING"] = lit(cfg.smoothing_time, fp32);
+  v.text["U_H"] = lit(terms.horizontal_energy, fp32);
+  v.text["E_D"] = lit(terms.target_energy, fp32);
+  v.text["ASTROM_LAW"] = terms.astrom ? "true" : "false";
+  v.text["ACCEL_LIMIT"] = lit(terms.acceleration_limit, fp32);
+  v.text["CENTER_K"] = lit(terms.centering_stiffness, fp32);
+  v.text["CENTER_D"] = lit(terms.centering_damping, fp32);
+  v.text["PUMP_SIGN"] = lit(terms.pump_sign, fp32);
+  v.text["SWING_GAIN"] = lit(terms.gain, fp32);
+  v.text["CATCH_ANGLE"] = lit(sw.catch_angle, fp32);
+  v.text["CATCH_SPEED"] = lit(sw.catch_speed, fp32);
+  v.text["RELEASE_ANGLE"] = lit(sw.release_angle, fp32);
+  v.text["SMOOTHING"] = lit(sw.smoothing_time, fp32);
   v.text["OFF_ON_LEAVING"] = cfg.off_on_leaving_window ? "true" : "false";
   v.text["DEAD_BAND"] = std::to_string(cfg.dead_band_counts);
   v.text["MAX_SPEED"] = lit(cfg.max_speed, fp32);
@@ -181,11 +200,11 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
   v.text["KT"] = lit(motor ? m.kt : 1.0, fp32);
   v.text["KE"] = lit(motor ? m.ke() : 0.0, fp32);
   v.text["SUPPLY"] = lit(motor ? m.supply_voltage : 1.0, fp32);
-  v.text["PI"] = lit(M_PI, fp32);
   out.controller.header_name = base + "_controller.hpp";
   out.controller.source_name = base + "_controller.cpp";
   out.controller.header = render_template("controller.in.hpp", embedded_template("controller.in.hpp"), v);
   out.controller.source = render_template("controller.in.cpp", embedded_template("controller.in.cpp"), v);
+  out.firmware_headers = embedded_firmware_headers();
   return out;
 }
 

@@ -5,9 +5,25 @@
 #include <stdexcept>
 #include <utility>
 
+#include "furuta/firmware/conventions.hpp"
 #include "furuta/runtime/simulation/simulation_log.hpp"
 
 namespace furuta {
+namespace {
+
+firmware::Phase to_phase(int mode) {
+  return mode == kModeCatch     ? firmware::Phase::kCatch
+         : mode == kModeBalance ? firmware::Phase::kBalance
+                                : firmware::Phase::kSwingUp;
+}
+
+int to_mode(firmware::Phase phase) {
+  return phase == firmware::Phase::kCatch     ? kModeCatch
+         : phase == firmware::Phase::kBalance ? kModeBalance
+                                              : kModeSwingUp;
+}
+
+}  // namespace
 
 SwingUpSupervisor::SwingUpSupervisor(SwingUpLaw swing_up, Eigen::MatrixXd K,
                                      std::unique_ptr<StateEstimator> estimator, SupervisorConfig config)
@@ -25,27 +41,23 @@ SwingUpSupervisor::SwingUpSupervisor(SwingUpLaw swing_up, Eigen::MatrixXd K,
 
 double SwingUpSupervisor::lqr(const Eigen::VectorXd& x) const {
   Eigen::VectorXd e = x - x_ref_;
-  for (int i = 2; i < e.size(); i += 2) e[i] = wrap_angle(e[i]);
+  for (int i = firmware::kLinkAngle; i < e.size(); i += 2) e[i] = wrap_angle(e[i]);
   return -(K_ * e)(0);
 }
 
 ControlOutput SwingUpSupervisor::update(double t, const Eigen::VectorXd& y) {
   const Eigen::VectorXd x = estimator_->correct(y);
-  const double th2 = std::fabs(wrap_angle(x[2]));
+  const double th2 = std::fabs(wrap_angle(x[firmware::kLinkAngle]));
   bool slow = true;
-  for (int i = 1; i < x.size(); i += 2) slow = slow && std::fabs(x[i]) < config_.catch_speed;
-  if (mode_ == kModeSwingUp) {
-    if (th2 < config_.catch_angle && slow) {
-      mode_ = config_.smoothing_time > 0 ? kModeCatch : kModeBalance;
-      mode_since_ = t;
-      x_ref_.setZero();
-      x_ref_[0] = x[0];  // balance about the arm angle of the catch
-    }
-  } else if (th2 > config_.release_angle) {
-    mode_ = kModeSwingUp;
+  for (int i = firmware::kArmRate; i < x.size(); i += 2) slow = slow && std::fabs(x[i]) < config_.catch_speed;
+  const firmware::Transition next = firmware::next_phase(to_phase(mode_), th2, slow, t - mode_since_, config_);
+  mode_ = to_mode(next.phase);
+  if (next.caught) {
     mode_since_ = t;
-  } else if (mode_ == kModeCatch && t - mode_since_ >= config_.smoothing_time) {
-    mode_ = kModeBalance;
+    x_ref_.setZero();
+    x_ref_[firmware::kArmAngle] = x[firmware::kArmAngle];  // balance about the arm angle of the catch
+  } else if (next.released) {
+    mode_since_ = t;
   }
   const double limit = swing_up_.config().torque_limit;
   double u = 0;
@@ -53,7 +65,7 @@ ControlOutput SwingUpSupervisor::update(double t, const Eigen::VectorXd& y) {
     u = swing_up_(x);
   } else if (mode_ == kModeCatch) {
     const double s = std::clamp((t - mode_since_) / config_.smoothing_time, 0.0, 1.0);
-    u = (1 - s) * swing_up_(x) + s * lqr(x);
+    u = firmware::blend(swing_up_(x), lqr(x), s);
   } else {
     u = lqr(x);
   }

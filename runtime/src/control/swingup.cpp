@@ -5,12 +5,46 @@
 #include <stdexcept>
 #include <utility>
 
+#include "furuta/firmware/conventions.hpp"
+
 namespace furuta {
+namespace {
+
+// The plant adapter of furuta/firmware/swingup.hpp for a DynamicsModel (double).
+struct ModelPlant {
+  const DynamicsModel& model;
+
+  Eigen::VectorXd state(const double* x) const {
+    return Eigen::Map<const Eigen::VectorXd>(x, model.num_states());
+  }
+  double energy(const double* x, bool arm_at_rest) const {
+    Eigen::VectorXd v = state(x);
+    if (arm_at_rest) v[firmware::kArmRate] = 0;
+    return model.energy(v);
+  }
+  double arm_acceleration(const double* x, double u) const {
+    return model.f(state(x), Eigen::VectorXd::Constant(1, u))[firmware::kArmRate];
+  }
+  double potential_with_link_at(double angle) const {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(model.num_states());
+    v[firmware::kLinkAngle] = angle;
+    return model.potential(v);
+  }
+  double upright_coupling() const {
+    const int nq = model.num_joints();
+    Eigen::MatrixXd H(nq, nq);
+    const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nq);
+    model.mass_matrix(q0.data(), H.data());  // symmetric: row- or column-major alike
+    return H(firmware::kLinkJoint, firmware::kArmJoint);
+  }
+};
+
+}  // namespace
 
 SwingUpConfig SwingUpConfig::thesis(double torque_limit) {
   SwingUpConfig c;
   c.law = Law::kThesis;
-  c.gain = 0.8;
+  c.gain = firmware::default_swing_up_gain(Law::kThesis);
   c.torque_limit = torque_limit;
   return c;
 }
@@ -32,47 +66,24 @@ SwingUpLaw::SwingUpLaw(const DynamicsModel& model, SwingUpConfig config)
   if (!(config_.gain > 0) || !(config_.acceleration_limit > 0) || config_.centering_frequency < 0 ||
       config_.centering_damping < 0)
     throw std::invalid_argument("swing-up: gain and acceleration limit must be positive, centering >= 0");
-  const int nx = model.num_states(), nq = model.num_joints();
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(nx);
-  const double U_up = model.potential(x);
-  x[2] = M_PI / 2;
-  U_h_ = model.potential(x);
-  E_d_ = U_up - U_h_;
-  if (!(E_d_ > 0)) throw std::invalid_argument("swing-up: the upright pendulum has no potential energy above horizontal");
-  Eigen::MatrixXd H(nq, nq);
-  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nq);
-  model.mass_matrix(q0.data(), H.data());
-  kappa_ = H(1, 0);
+  const firmware::SwingUpEnergies<double> e = firmware::swing_up_energies<double>(ModelPlant{model});
+  if (!(e.target > 0)) throw std::invalid_argument("swing-up: the upright pendulum has no potential energy above horizontal");
+  kappa_ = e.coupling;
+  terms_ = firmware::swing_up_terms(config_, config_.torque_limit, e);
 }
 
-double SwingUpLaw::energy(const Eigen::VectorXd& x) const { return model_.energy(x) - U_h_; }
+double SwingUpLaw::energy(const Eigen::VectorXd& x) const {
+  return firmware::swing_up_energy(terms_, ModelPlant{model_}, x.data(), false);
+}
 
 double SwingUpLaw::pendulum_energy(const Eigen::VectorXd& x) const {
-  Eigen::VectorXd arm_at_rest = x;
-  arm_at_rest[1] = 0;
-  return energy(arm_at_rest);
+  return firmware::swing_up_energy(terms_, ModelPlant{model_}, x.data(), true);
 }
 
 double SwingUpLaw::operator()(const Eigen::VectorXd& x) const {
-  const SwingUpConfig& c = config_;
-  const bool astrom = c.law == SwingUpConfig::Law::kAstrom;
-  const double e = astrom ? pendulum_energy(x) : energy(x);
-  const double s = (kappa_ >= 0 ? 1.0 : -1.0) * std::cos(x[2]) * x[3];
-  const double pump = (e - E_d_) / E_d_ * (s >= 0 ? 1.0 : -1.0);
-  double u;
-  if (astrom) {
-    const double w = c.centering_frequency;
-    const double a = std::clamp(c.gain * pump, -c.acceleration_limit, c.acceleration_limit) -
-                     w * w * x[0] - 2 * c.centering_damping * w * x[1];
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1), one = Eigen::VectorXd::Ones(1);
-    const double f0 = model_.f(x, zero)[1], b = model_.f(x, one)[1] - f0;
-    u = (a - f0) / b;
-  } else {
-    u = c.gain * pump;
-    if (std::fabs(x[0]) > M_PI / 2) u -= 2 * c.torque_limit * x[0] / M_PI;
-  }
+  const double u = firmware::swing_up_command(terms_, ModelPlant{model_}, x.data());
   if (!std::isfinite(u)) return 0.0;
-  return std::clamp(u, -c.torque_limit, c.torque_limit);
+  return std::clamp(u, -config_.torque_limit, config_.torque_limit);
 }
 
 }  // namespace furuta

@@ -14,12 +14,12 @@ TEST(ControllerConfig, DefaultsAreTheThesisThresholdsWithTheAstromLaw) {
   const ControllerConfig c = default_controller_config();
   EXPECT_TRUE(c.single_precision);
   EXPECT_DOUBLE_EQ(c.sample_period, 0.01);
-  EXPECT_EQ(c.swing_up_law, ControllerConfig::SwingUpLaw::kAstrom);
-  EXPECT_DOUBLE_EQ(c.swing_up_gain, 100);
+  EXPECT_EQ(c.swing_up.law, ControllerConfig::SwingUpLaw::kAstrom);
+  EXPECT_DOUBLE_EQ(c.swing_up.gain, 100);
   // Choosing the thesis law without a gain gives the thesis's k = 0.8.
-  EXPECT_DOUBLE_EQ(parse_controller_config("swing_up: {law: thesis}\n", "c.yaml").swing_up_gain, 0.8);
-  EXPECT_DOUBLE_EQ(c.catch_angle, 0.1);
-  EXPECT_DOUBLE_EQ(c.catch_speed, 0.5);
+  EXPECT_DOUBLE_EQ(parse_controller_config("swing_up: {law: thesis}\n", "c.yaml").swing_up.gain, 0.8);
+  EXPECT_DOUBLE_EQ(c.supervisor.catch_angle, 0.1);
+  EXPECT_DOUBLE_EQ(c.supervisor.catch_speed, 0.5);
   EXPECT_EQ(c.dead_band_counts, 2);
 }
 
@@ -37,10 +37,10 @@ encoders: {zero_angles: [0, pi]}
   EXPECT_DOUBLE_EQ(c.sample_period, 0.005);
   EXPECT_EQ(c.q_diag, (std::vector<double>{2, 0, 3, 0}));
   EXPECT_DOUBLE_EQ(c.r, 10);
-  EXPECT_EQ(c.swing_up_law, ControllerConfig::SwingUpLaw::kThesis);
-  EXPECT_DOUBLE_EQ(c.swing_up_gain, 1.5);
-  EXPECT_DOUBLE_EQ(c.acceleration_limit, 20);
-  EXPECT_NEAR(c.catch_angle, 6 * M_PI / 180, 1e-15);
+  EXPECT_EQ(c.swing_up.law, ControllerConfig::SwingUpLaw::kThesis);
+  EXPECT_DOUBLE_EQ(c.swing_up.gain, 1.5);
+  EXPECT_DOUBLE_EQ(c.swing_up.acceleration_limit, 20);
+  EXPECT_NEAR(c.supervisor.catch_angle, 6 * M_PI / 180, 1e-15);
   EXPECT_TRUE(c.off_on_leaving_window);
   EXPECT_EQ(c.dead_band_counts, 3);
   EXPECT_NEAR(c.zero_angles[1], M_PI, 1e-15);

@@ -1,5 +1,5 @@
 // The controller exported for firmware: what a controller config file (YAML) may set, with
-// the defaults of the thesis (SEED_NOTES §4–5). Every key is optional; an absent file means
+// the defaults of the thesis (§2.4). Every key is optional; an absent file means
 // all defaults. Format (docs/firmware.md):
 //
 //   scalar: float                 # float (microcontrollers with a single-precision FPU) or double
@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "furuta/firmware/supervisor.hpp"
+#include "furuta/firmware/swingup.hpp"
 #include "furuta/modeler/spec.hpp"
 
 namespace furuta {
@@ -35,16 +37,17 @@ struct ControllerConfig {
   double sensor_noise = 0.001;     ///< σ_v, rad (encoder quantisation variance is added)
   double actuator_noise = 0.01;    ///< σ_w, N·m
   double initial_variance = 0.01;  ///< P̂(0) = this · I
-  enum class SwingUpLaw { kThesis, kAstrom } swing_up_law = SwingUpLaw::kAstrom;
-  double swing_up_gain = 100.0;    ///< astrom: rad/s²; thesis: N·m (default_swing_up_gain)
-  double acceleration_limit = 15;  ///< astrom: |pumping arm acceleration| ≤ this, rad/s²
-  double centering_frequency = 2;  ///< astrom: ω of the arm's return to θ1 = 0, rad/s
-  double centering_damping = 0.7;  ///< astrom: ζ of that return
-  double catch_angle = 0.1;        ///< rad, |wrap θ2| below it …
-  double catch_speed = 0.5;        ///< rad/s, … and |θ̇1|, |θ̇2| below it: balance
-  double release_angle = 0.3;      ///< rad: leaving this window while balancing …
+  using SwingUpLaw = firmware::SwingUpConfig::Law;
+  /// swing_up: law (astrom), gain (rad/s² for astrom, N·m for thesis:
+  /// default_swing_up_gain), acceleration_limit (astrom: |pumping arm acceleration| ≤ it,
+  /// rad/s²), centering_frequency and centering_damping (astrom: ω, ζ of the arm's return to
+  /// θ1 = 0).
+  firmware::SwingUpConfig swing_up;
+  /// switch: catch_angle (rad, |wrap θ2| below it …), catch_speed (rad/s, … and |θ̇1|, |θ̇2|
+  /// below it: balance), release_angle (rad: leaving this window while balancing …),
+  /// smoothing_time (s of blend from swing-up to LQR after the catch, 0 = none).
+  firmware::SupervisorConfig supervisor;
   bool off_on_leaving_window = false;  ///< … stops the motor (true) or swings up again
-  double smoothing_time = 0.1;     ///< s of blend from swing-up to LQR after the catch (0 = none)
   int dead_band_counts = 2;        ///< |counts| below it with no change read as 0
   double max_speed = 100.0;        ///< rad/s: an estimate beyond it is a fault
   std::vector<double> zero_angles; ///< per sensor; empty: 0 for the arm, π for pendulum links
@@ -59,7 +62,7 @@ ControllerConfig default_controller_config();
 
 /// The swing-up gain of a law when the config does not give one: 100 rad/s² (astrom), 0.8 N·m
 /// (thesis).
-double default_swing_up_gain(ControllerConfig::SwingUpLaw law);
+using firmware::default_swing_up_gain;
 
 /// Reads a controller config file; throws SpecError on bad input (file, line, key).
 ControllerConfig load_controller_config(const std::string& path);

@@ -14,13 +14,15 @@
 //             wrapped to (−π, π];
 //   back to swing-up from catch or balance when |wrap θ2| > release_angle (> catch_angle:
 //             the gap is the hysteresis that keeps the switch from chattering).
-// u is saturated at the swing-up's torque limit.
+// u is saturated at the swing-up's torque limit. The mode logic is the exported controller's
+// state machine (furuta/firmware/supervisor.hpp).
 #pragma once
 
 #include <Eigen/Dense>
 
 #include <memory>
 
+#include "furuta/firmware/supervisor.hpp"
 #include "furuta/runtime/simulation/closed_loop.hpp"
 #include "furuta/runtime/estimation/estimators.hpp"
 #include "furuta/runtime/control/swingup.hpp"
@@ -30,12 +32,9 @@ namespace furuta {
 /// Logged modes of the supervisor (continuing ControlMode of closed_loop.hpp).
 enum SupervisorMode : int { kModeSwingUp = 2, kModeCatch = 3, kModeBalance = 4 };
 
-struct SupervisorConfig {
-  double catch_angle = 0.1;     ///< rad
-  double catch_speed = 0.5;     ///< rad/s, on every joint velocity
-  double release_angle = 0.3;   ///< rad (> catch_angle)
-  double smoothing_time = 0.1;  ///< s, 0 = switch at once
-};
+/// catch_angle (rad), catch_speed (rad/s, on every joint velocity), release_angle (rad,
+/// > catch_angle), smoothing_time (s, 0 = switch at once); defaults 0.1, 0.5, 0.3, 0.1.
+using SupervisorConfig = firmware::SupervisorConfig;
 
 class SwingUpSupervisor final : public Controller {
  public:

@@ -20,21 +20,20 @@
 //                        E = E_p (k in rad/s²; the spring-damper keeps the arm near 0), and
 //                        the torque that gives it, from θ̈1(x, τ) = f1(x, 0) + b1(x) τ, b1 the
 //                        first entry of H⁻¹ e1 > 0: τ = (a − f1(x, 0)) / b1(x).
-// Both are saturated at the torque limit.
+// Both are saturated at the torque limit. The arithmetic is the exported controller's
+// (furuta/firmware/swingup.hpp), reached here through an adapter for the DynamicsModel.
 #pragma once
 
 #include <Eigen/Dense>
 
+#include "furuta/firmware/swingup.hpp"
 #include "furuta/runtime/model/model.hpp"
 
 namespace furuta {
 
-struct SwingUpConfig {
-  enum class Law { kThesis, kAstrom } law = Law::kAstrom;
-  double gain = 100.0;               ///< k: rad/s² (Åström–Furuta) or N·m (thesis, 0.8)
-  double acceleration_limit = 15.0;  ///< a_max, rad/s² (Åström–Furuta)
-  double centering_frequency = 2.0;  ///< ω_c, rad/s (Åström–Furuta)
-  double centering_damping = 0.7;    ///< ζ_c (Åström–Furuta)
+/// The law's choices (furuta::firmware::SwingUpConfig: law, gain, acceleration limit,
+/// centering) and the torque limit U_max of the model it runs on.
+struct SwingUpConfig : firmware::SwingUpConfig {
   double torque_limit = 5.0;         ///< U_max, N·m (> 0)
 
   /// The thesis's law as printed: k = 0.8 N·m, U_max = 5 N·m.
@@ -57,15 +56,20 @@ class SwingUpLaw {
   double energy(const Eigen::VectorXd& x) const;
   double pendulum_energy(const Eigen::VectorXd& x) const;
   /// The energy the law drives to, E_d, J.
-  double target_energy() const { return E_d_; }
+  double target_energy() const { return terms_.target_energy; }
+  /// U_h, the potential with the first pendulum link horizontal, J.
+  double horizontal_energy() const { return terms_.horizontal_energy; }
   /// κ = H21 at upright (its sign sets the pumping direction).
   double coupling() const { return kappa_; }
   const SwingUpConfig& config() const { return config_; }
+  /// The numbers the law computes with (what the exported controller bakes in).
+  const firmware::SwingUpTerms<double>& terms() const { return terms_; }
 
  private:
   const DynamicsModel& model_;
   SwingUpConfig config_;
-  double U_h_ = 0, E_d_ = 0, kappa_ = 0;
+  firmware::SwingUpTerms<double> terms_{};
+  double kappa_ = 0;
 };
 
 }  // namespace furuta

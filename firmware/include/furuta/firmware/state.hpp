@@ -1,0 +1,41 @@
+// The data of the exported controller's interface: modes, the command, the state kept
+// between samples (plain data, fixed size). Dependency-free C++17 (<cstdint>).
+#ifndef FURUTA_FIRMWARE_STATE_HPP_
+#define FURUTA_FIRMWARE_STATE_HPP_
+
+#include <cstdint>
+
+#include "safety.hpp"
+
+namespace furuta {
+namespace firmware {
+
+enum class Mode : std::uint8_t { kOff = 0, kSwingUp = 1, kCatch = 2, kBalance = 3, kFault = 4 };
+
+template <class S>
+struct Command {
+  S torque;     ///< N·m, |torque| ≤ the torque limit
+  S voltage;    ///< V across the motor (R τ / Kt + Ke θ̇1), 0 without motor data
+  S amplifier;  ///< amplifier command in [0, 5] V, 2.5 V = stopped
+  Mode mode;
+  std::uint8_t faults;  ///< Fault bits
+};
+
+/// Everything the controller remembers between samples: NX states, NY sensors.
+template <class S, int NX, int NY>
+struct ControllerState {
+  S x_hat[NX];               ///< corrected estimate x̂(k)
+  S x_bar[NX];               ///< prediction x̄(k+1)
+  S P[NX * NX];              ///< covariance (row-major): P̄ between samples
+  std::int32_t last_counts[NY];
+  S x_ref[NX];               ///< LQR reference (the arm angle at the catch)
+  S mode_time;               ///< s in the current mode
+  Mode mode;
+  std::uint8_t latched;      ///< latched faults (operator stop, window)
+  bool started;
+};
+
+}  // namespace firmware
+}  // namespace furuta
+
+#endif  // FURUTA_FIRMWARE_STATE_HPP_

@@ -1,0 +1,28 @@
+# The header-only firmware controller (firmware/include/furuta/firmware/) as it is: its linear
+# algebra, EKF, swing-up, supervisor and safety on the shipped generated models (double) and
+# a float model, against independent computations and the runtime's Eigen code; and the
+# runtime's closed loop running the firmware controller's code (FirmwareController).
+#
+# The exported controller of examples/furuta_single.yaml in double precision gives a
+# controller's constants (LQR gain, noise, thresholds) for the shipped double model.
+furuta_add_model(fw_unit_single_double SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_single.yaml
+                 NAME fw_unit_double CONTROLLER
+                 CONTROLLER_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/double.yaml)
+target_compile_options(fw_unit_single_double PRIVATE -Werror -fno-exceptions -fno-rtti)
+# The exported float controller and a float model with its parameters (not baked).
+furuta_add_model(fw_unit_single_float SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_single.yaml
+                 NAME fw_unit_float CONTROLLER)
+target_compile_options(fw_unit_single_float PRIVATE -Werror -fno-exceptions -fno-rtti)
+furuta_add_model(fw_unit_float_model SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_single.yaml
+                 NAME fw_float_model FLOAT)
+
+set(libs furuta::firmware_controller furuta::furuta_single furuta::furuta_double furuta::runtime)
+foreach(name IN ITEMS matrix safety supervisor swingup)
+  furuta_add_gtest(firmware_${name}_test SOURCES ${name}_test.cpp LIBS ${libs} fw_unit_float_model)
+  target_compile_options(firmware_${name}_test PRIVATE -Werror)
+endforeach()
+furuta_add_gtest(firmware_ekf_test SOURCES ekf_test.cpp LIBS ${libs} fw_unit_float_model)
+target_compile_options(firmware_ekf_test PRIVATE -Werror)
+furuta_add_gtest(firmware_controller_test SOURCES controller_test.cpp
+                 LIBS ${libs} fw_unit_single_double fw_unit_single_float fw_unit_float_model furuta::tools)
+target_compile_options(firmware_controller_test PRIVATE -Werror)
