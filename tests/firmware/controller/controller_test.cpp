@@ -42,7 +42,6 @@ furuta::SimulationLog swing_up(Ctl& controller, double sigma_v, std::uint64_t se
   return furuta::run_closed_loop(plant, controller, x0, 12.0);
 }
 
-template <class Ctl>
 void expect_swung_up_and_held(const furuta::SimulationLog& log) {
   ASSERT_TRUE(log.stop_reason().empty()) << log.stop_reason();
   double caught = -1;
@@ -51,7 +50,9 @@ void expect_swung_up_and_held(const furuta::SimulationLog& log) {
     EXPECT_LE(std::fabs(r.u[0]), 5.0);
     if (r.mode != last) ++changes, last = r.mode;
     if (r.mode == furuta::kModeBalance && caught < 0) caught = r.t;
-    if (caught >= 0) EXPECT_LT(std::fabs(furuta::wrap_angle(r.x[2])), 0.3) << "t = " << r.t;
+    if (caught >= 0) {
+      EXPECT_LT(std::fabs(furuta::wrap_angle(r.x[2])), 0.3) << "t = " << r.t;
+    }
   }
   ASSERT_GE(caught, 0) << "never caught";
   EXPECT_LT(caught, 10.0);
@@ -64,14 +65,14 @@ void expect_swung_up_and_held(const furuta::SimulationLog& log) {
 
 TEST(FirmwareController, DoubleOnTheShippedModelSwingsUpInTheRuntimeLoop) {
   furuta::FirmwareController<furuta_single::Model, fw_unit_double_controller::Constants> controller;
-  expect_swung_up_and_held<decltype(controller)>(swing_up(controller, 0.0, 1));
+  expect_swung_up_and_held(swing_up(controller, 0.0, 1));
   furuta::FirmwareController<furuta_single::Model, fw_unit_double_controller::Constants> noisy;
-  expect_swung_up_and_held<decltype(noisy)>(swing_up(noisy, 0.001, 3));
+  expect_swung_up_and_held(swing_up(noisy, 0.001, 3));
 }
 
 TEST(FirmwareController, FloatModelSwingsUpInTheRuntimeLoop) {
   furuta::FirmwareController<fw_float_model::Model, fw_unit_float_controller::Constants> controller;
-  expect_swung_up_and_held<decltype(controller)>(swing_up(controller, 0.0, 1));
+  expect_swung_up_and_held(swing_up(controller, 0.0, 1));
 }
 
 TEST(FirmwareController, CommandsWhatTheExportedControllerCommands) {

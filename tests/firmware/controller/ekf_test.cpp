@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "furuta/runtime/estimation/ekf.hpp"
 #include "furuta/runtime/model/generated_model.hpp"
@@ -39,12 +41,13 @@ struct NoiseF {
 
 double max_abs(const Eigen::MatrixXd& m) { return std::max(1e-300, m.cwiseAbs().maxCoeff()); }
 
-// x (n) against ref: max |x − ref| ≤ tol · max |ref|.
-void expect_close(const double* x, const Eigen::MatrixXd& ref, double tol, const char* what, int k) {
+// x (n) against ref: max |x − ref| ≤ tol · max |ref|; returns that relative difference.
+double expect_close(const double* x, const Eigen::MatrixXd& ref, double tol, const char* what, int k) {
   const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> m(
       x, ref.rows(), ref.cols());
   const double err = (m - ref).cwiseAbs().maxCoeff() / max_abs(ref);
   EXPECT_LE(err, tol) << what << " at step " << k;
+  return err;
 }
 
 // Readings along a driven swing of the model itself (RK4), with a deterministic ripple.
@@ -80,20 +83,26 @@ void compare_with_runtime(double tol) {
   const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(x_bar, NX);
   furuta::ExtendedKalmanFilter ekf(model, D, W, V, x0, Eigen::MatrixXd::Identity(NX, NX) * Noise<NY>::kP0,
                                    furuta::EkfOptions{T});
+  double worst = 0, swing = 0;
   for (int k = 0; k < 300; ++k) {
     const double u = 0.4 * std::sin(0.07 * k);
     Eigen::VectorXd y(NY);
     for (int j = 0; j < NY; ++j) y[j] = x_true[2 * j] + 1e-3 * std::sin(1.3 * k + j);
     ASSERT_TRUE(Filter::correct(x_bar, P, y.data(), x_hat));
     ekf.correct(y);
-    expect_close(x_hat, ekf.estimate(), tol, "x_hat", k);
-    expect_close(P, ekf.covariance(), tol, "P_hat", k);
+    worst = std::max(worst, expect_close(x_hat, ekf.estimate(), tol, "x_hat", k));
+    swing = std::max(swing, std::fabs(ekf.estimate()[2] - M_PI));
+    worst = std::max(worst, expect_close(P, ekf.covariance(), tol, "P_hat", k));
     Filter::predict(x_hat, P, u, T, x_bar);
     ekf.predict(Eigen::VectorXd::Constant(1, u));
-    expect_close(x_bar, ekf.prediction(), tol, "x_bar", k);
-    expect_close(P, ekf.predicted_covariance(), tol, "P_bar", k);
+    worst = std::max(worst, expect_close(x_bar, ekf.prediction(), tol, "x_bar", k));
+    worst = std::max(worst, expect_close(P, ekf.predicted_covariance(), tol, "P_bar", k));
     trajectory_step<M>(x_true, u, T);
   }
+  // The filters moved (the comparison is not of two idle filters).
+  EXPECT_GT(swing, 0.1);
+  std::printf("largest relative difference over 300 samples: %.3g\n", worst);
+  ::testing::Test::RecordProperty("largest_relative_difference", std::to_string(worst));
 }
 
 TEST(FirmwareEkf, AgreesWithTheRuntimeEkfOnTheSinglePendulum) {

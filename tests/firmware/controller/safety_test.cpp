@@ -49,7 +49,7 @@ TEST(FirmwareSafety, PeriodGuard) {
   EXPECT_EQ(fw::guard_period<Rig>(0.02, faults), 0.02);
   EXPECT_EQ(faults, 0);
   EXPECT_EQ(fw::guard_period<Rig>(0.1, faults), 0.1);  // 10 T: accepted
-  for (double bad : {0.0, -0.01, 0.11, std::nan(""), INFINITY}) {
+  for (double bad : {0.0, -0.01, 0.11, std::nan(""), double(INFINITY)}) {
     faults = 0;
     EXPECT_EQ(fw::guard_period<Rig>(bad, faults), 0.01) << bad;
     EXPECT_EQ(faults, fw::kBadPeriod) << bad;
