@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
 
 #include "furuta/tools/controller_export.hpp"
 
@@ -73,6 +77,28 @@ TEST(ControllerExport, RejectsModelsItCannotControl) {
   EXPECT_THROW(generate_controller(spec, c), SpecError);
   spec.sensors.clear();
   EXPECT_THROW(generate_controller(spec, default_controller_config()), SpecError);
+}
+
+TEST(ControllerExport, WritesTheHeaderOnlyControllerAsItIs) {
+  const ModelSpec spec = load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/furuta_single.yaml");
+  const ControllerFiles files = generate_controller(spec, default_controller_config());
+  std::set<std::string> names;
+  for (const auto& [name, text] : files.firmware_headers) {
+    names.insert(name);
+    std::ifstream in(std::string(FURUTA_SOURCE_DIR) + "/firmware/include/furuta/firmware/" + name,
+                     std::ios::binary);
+    ASSERT_TRUE(in) << name;
+    std::stringstream source;
+    source << in.rdbuf();
+    EXPECT_EQ(text, source.str()) << name;
+  }
+  for (const char* name : {"controller.hpp", "conventions.hpp", "ekf.hpp", "matrix.hpp", "safety.hpp",
+                           "state.hpp", "supervisor.hpp", "swingup.hpp"})
+    EXPECT_EQ(names.count(name), 1u) << name;
+  // The generated files only fill in numbers: the controller's code is the header's.
+  EXPECT_NE(files.controller.source.find("furuta::firmware::Controller<furuta_single::Model, Constants>"),
+            std::string::npos);
+  EXPECT_EQ(files.controller.source.find("cholesky"), std::string::npos);
 }
 
 }  // namespace
