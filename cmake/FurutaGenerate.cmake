@@ -13,9 +13,11 @@
 #                    C++ identifier.
 #   FLOAT            Scalar = float instead of double (--float).
 #   BAKE_PARAMETERS  parameter values written into the kernels as numbers (--bake-parameters).
-#   CONTROLLER       also the firmware controller, <name>_controller.hpp/.cpp (--controller):
-#                    the model is then written float (unless the config says double) with its
-#                    parameters baked in, and FLOAT/BAKE_PARAMETERS have no effect.
+#   CONTROLLER       also the firmware controller, <name>_controller.hpp/.cpp (--controller),
+#                    and the header-only code it instantiates, furuta/firmware/*.hpp, in the
+#                    same directory: the model is then written float (unless the config says
+#                    double) with its parameters baked in, and FLOAT/BAKE_PARAMETERS have no
+#                    effect.
 #   CONTROLLER_CONFIG  the controller's YAML config (docs/firmware.md); default: the thesis's.
 #   SET              parameter overrides NAME=VALUE, passed on as --set NAME=VALUE.
 #   OUTPUT_DIR       where <name>.hpp and <name>.cpp are written (default:

@@ -56,6 +56,14 @@ TEST(FirmwareSafety, PeriodGuard) {
   }
 }
 
+TEST(FirmwareSafety, OperatorStopLatches) {
+  std::uint8_t latched = fw::kLeftWindow;
+  EXPECT_FALSE(fw::latch_stop(false, latched));
+  EXPECT_TRUE(fw::latch_stop(true, latched));
+  EXPECT_TRUE(fw::latch_stop(false, latched));  // stays until reset
+  EXPECT_EQ(latched, fw::kLeftWindow | fw::kOperatorStop);
+}
+
 TEST(FirmwareSafety, PlausibleStateAndWrap) {
   const double ok[4] = {1, 99, -3, -99};
   EXPECT_TRUE((fw::plausible_state<Rig, 4>(ok)));

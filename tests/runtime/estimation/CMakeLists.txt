@@ -10,7 +10,7 @@ file(GLOB_RECURSE FURUTA_RUNTIME_SOURCES_FOR_NOMALLOC CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/runtime/src/*.cpp)
 furuta_add_gtest(estimator_nomalloc_test
   SOURCES estimator_nomalloc_test.cpp ${FURUTA_RUNTIME_SOURCES_FOR_NOMALLOC}
-  LIBS Eigen3::Eigen furuta::furuta_single
+  LIBS Eigen3::Eigen furuta::furuta_single furuta::firmware_controller
        SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 target_include_directories(estimator_nomalloc_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include
                                                            ${PROJECT_SOURCE_DIR}/runtime/src)

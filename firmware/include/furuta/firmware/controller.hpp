@@ -105,13 +105,13 @@ struct Controller {
       return make_command(0, c, faults);
     }
     // 3. Supervisor.
-    if (operator_stop) c.latched |= kOperatorStop;
+    const bool stopped = latch_stop(operator_stop, c.latched);
     const GeneratedPlant<M> plant{};
     const BasicSupervisorConfig<S>& sw = C::kSupervisor;
     const S th2 = wrap(c.x_hat[kLinkAngle]);
     const bool slow = std::fabs(c.x_hat[kArmRate]) < sw.catch_speed && std::fabs(c.x_hat[kLinkRate]) < sw.catch_speed;
     c.mode_time += dt;
-    if (c.latched & kOperatorStop) {
+    if (stopped) {
       c.mode = Mode::kOff;
     } else if (c.mode == Mode::kFault) {
       // latched off by the window

@@ -1,6 +1,6 @@
 // The rig's safety around the controller: encoder counts to angles with a dead band and a
-// guard against impossible jumps, the sample-period guard, the plausibility of an estimate,
-// angle wrapping. Dependency-free C++17 (<cmath>, <cstdint>).
+// guard against impossible jumps, the sample-period guard, the operator stop latch, the
+// plausibility of an estimate, angle wrapping. Dependency-free C++17 (<cmath>, <cstdint>).
 //
 // Constants C: C::kNumSensors (ny), C::kCountsPerRev[ny] (N_j), C::kZeroAngle[ny] (rad at
 // count 0), C::kDeadBand (counts), C::kSamplePeriod (T, s), C::kMaxSpeed (rad/s).
@@ -55,6 +55,13 @@ void read_encoders(const std::int32_t* counts, std::int32_t* last_counts, S* y,
     const std::int32_t n = (still && raw < C::kDeadBand && -raw < C::kDeadBand) ? 0 : raw;
     y[j] = S(n) * (2 * kPi<S> / S(C::kCountsPerRev[j])) + C::kZeroAngle[j];
   }
+}
+
+/// The operator stop latch: a stop request sets kOperatorStop in latched, which only a reset
+/// clears; true while latched (the motor stays off).
+inline bool latch_stop(bool operator_stop, std::uint8_t& latched) noexcept {
+  if (operator_stop) latched |= kOperatorStop;
+  return (latched & kOperatorStop) != 0;
 }
 
 /// Every entry finite and every joint rate within ±kMaxSpeed (x of NX entries).
