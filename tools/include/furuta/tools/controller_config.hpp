@@ -47,7 +47,7 @@ struct ControllerConfig {
   /// below it: balance), release_angle (rad: leaving this window while balancing …),
   /// smoothing_time (s of blend from swing-up to LQR after the catch, 0 = none).
   firmware::SupervisorConfig supervisor;
-  bool off_on_leaving_window = false;  ///< … stops the motor (true) or swings up again
+  bool off_on_leaving_window = false;  ///< leaving the window stops the motor (true) or swings up again
   int dead_band_counts = 2;        ///< |counts| below it with no change read as 0
   double max_speed = 100.0;        ///< rad/s: an estimate beyond it is a fault
   std::vector<double> zero_angles; ///< per sensor; empty: 0 for the arm, π for pendulum links
