@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
 
 #include "furuta/tools/controller_export.hpp"
 
@@ -14,12 +18,12 @@ TEST(ControllerConfig, DefaultsAreTheThesisThresholdsWithTheAstromLaw) {
   const ControllerConfig c = default_controller_config();
   EXPECT_TRUE(c.single_precision);
   EXPECT_DOUBLE_EQ(c.sample_period, 0.01);
-  EXPECT_EQ(c.swing_up_law, ControllerConfig::SwingUpLaw::kAstrom);
-  EXPECT_DOUBLE_EQ(c.swing_up_gain, 100);
+  EXPECT_EQ(c.swing_up.law, ControllerConfig::SwingUpLaw::kAstrom);
+  EXPECT_DOUBLE_EQ(c.swing_up.gain, 100);
   // Choosing the thesis law without a gain gives the thesis's k = 0.8.
-  EXPECT_DOUBLE_EQ(parse_controller_config("swing_up: {law: thesis}\n", "c.yaml").swing_up_gain, 0.8);
-  EXPECT_DOUBLE_EQ(c.catch_angle, 0.1);
-  EXPECT_DOUBLE_EQ(c.catch_speed, 0.5);
+  EXPECT_DOUBLE_EQ(parse_controller_config("swing_up: {law: thesis}\n", "c.yaml").swing_up.gain, 0.8);
+  EXPECT_DOUBLE_EQ(c.supervisor.catch_angle, 0.1);
+  EXPECT_DOUBLE_EQ(c.supervisor.catch_speed, 0.5);
   EXPECT_EQ(c.dead_band_counts, 2);
 }
 
@@ -37,10 +41,10 @@ encoders: {zero_angles: [0, pi]}
   EXPECT_DOUBLE_EQ(c.sample_period, 0.005);
   EXPECT_EQ(c.q_diag, (std::vector<double>{2, 0, 3, 0}));
   EXPECT_DOUBLE_EQ(c.r, 10);
-  EXPECT_EQ(c.swing_up_law, ControllerConfig::SwingUpLaw::kThesis);
-  EXPECT_DOUBLE_EQ(c.swing_up_gain, 1.5);
-  EXPECT_DOUBLE_EQ(c.acceleration_limit, 20);
-  EXPECT_NEAR(c.catch_angle, 6 * M_PI / 180, 1e-15);
+  EXPECT_EQ(c.swing_up.law, ControllerConfig::SwingUpLaw::kThesis);
+  EXPECT_DOUBLE_EQ(c.swing_up.gain, 1.5);
+  EXPECT_DOUBLE_EQ(c.swing_up.acceleration_limit, 20);
+  EXPECT_NEAR(c.supervisor.catch_angle, 6 * M_PI / 180, 1e-15);
   EXPECT_TRUE(c.off_on_leaving_window);
   EXPECT_EQ(c.dead_band_counts, 3);
   EXPECT_NEAR(c.zero_angles[1], M_PI, 1e-15);
@@ -73,6 +77,28 @@ TEST(ControllerExport, RejectsModelsItCannotControl) {
   EXPECT_THROW(generate_controller(spec, c), SpecError);
   spec.sensors.clear();
   EXPECT_THROW(generate_controller(spec, default_controller_config()), SpecError);
+}
+
+TEST(ControllerExport, WritesTheHeaderOnlyControllerAsItIs) {
+  const ModelSpec spec = load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/furuta_single.yaml");
+  const ControllerFiles files = generate_controller(spec, default_controller_config());
+  std::set<std::string> names;
+  for (const auto& [name, text] : files.firmware_headers) {
+    names.insert(name);
+    std::ifstream in(std::string(FURUTA_SOURCE_DIR) + "/firmware/include/furuta/firmware/" + name,
+                     std::ios::binary);
+    ASSERT_TRUE(in) << name;
+    std::stringstream source;
+    source << in.rdbuf();
+    EXPECT_EQ(text, source.str()) << name;
+  }
+  for (const char* name : {"controller.hpp", "conventions.hpp", "ekf.hpp", "matrix.hpp", "safety.hpp",
+                           "state.hpp", "supervisor.hpp", "swingup.hpp"})
+    EXPECT_EQ(names.count(name), 1u) << name;
+  // The generated files only fill in numbers: the controller's code is the header's.
+  EXPECT_NE(files.controller.source.find("furuta::firmware::Controller<furuta_single::Model, Constants>"),
+            std::string::npos);
+  EXPECT_EQ(files.controller.source.find("cholesky"), std::string::npos);
 }
 
 }  // namespace
