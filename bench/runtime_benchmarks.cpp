@@ -22,7 +22,7 @@
 //                         512 counts), plant and controller built inside the timing
 //     scenario_sensor_noise   furuta::run_scenario("sensor-noise"): design, 3 × 10 s runs,
 //                         summaries (generated model)
-//     scenario_sensor_noise_tape  the same on the interpreted TapeModel (`furuta simulate`)
+//     scenario_sensor_noise_tape  the same on the interpreted ProgramModel (`furuta simulate`)
 //   batch/single/…      1000 run_10s runs, seeds 1…1000, on std::threads (each worker its own
 //                       model, plant and controller objects); counter runs_per_second
 //     threads1 (baseline), threads2
@@ -48,7 +48,7 @@
 
 #include "bench_models.hpp"
 #include "furuta/modeler/spec.hpp"
-#include "furuta/tools/tape_export.hpp"
+#include "furuta/tools/plant_from_spec.hpp"
 #include "furuta/runtime/control/c2d.hpp"
 #include "furuta/runtime/simulation/closed_loop.hpp"
 #include "furuta/runtime/control/controllers.hpp"
@@ -61,7 +61,7 @@
 #include "furuta/runtime/control/lqr.hpp"
 #include "furuta/runtime/simulation/plant.hpp"
 #include "furuta/tools/studies/scenarios.hpp"
-#include "furuta/tools/tape.hpp"
+#include "furuta/tools/program_model.hpp"
 #include "furuta/tools/studies/thesis_defaults.hpp"
 
 namespace furuta::bench {
@@ -605,9 +605,9 @@ void BM_scenario(benchmark::State& st) {
 }
 
 template <class M>
-void BM_scenario_tape(benchmark::State& st) {
-  static const TapeModel tape(make_tape(load_spec(example_path(M::kSpec))));
-  run_scenario_benchmark(st, tape, design<M>());
+void BM_scenario_interpreted(benchmark::State& st) {
+  static const ProgramModel model = make_program_model(load_spec(example_path(M::kSpec)));
+  run_scenario_benchmark(st, model, design<M>());
 }
 
 // --- batch/single/… -----------------------------------------------------------------------
@@ -712,7 +712,7 @@ bool register_runtime_benchmarks() {
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   benchmark::RegisterBenchmark("realtime/single/scenario_sensor_noise_tape",
-                               BM_scenario_tape<Single>)
+                               BM_scenario_interpreted<Single>)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   // One batch per repetition; process CPU time, so that cpu_time / real_time shows the cores

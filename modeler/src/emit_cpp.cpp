@@ -36,20 +36,67 @@ std::string quoted_list(const std::vector<std::string>& items) {
 
 // Argument names a kernel receives, by signature.
 std::vector<std::string> kernel_args(KernelArgs a) {
-  switch (a) {
-    case KernelArgs::kQ: return {"q", "p"};
-    case KernelArgs::kQQd: return {"q", "qd", "p"};
-    case KernelArgs::kQdU: return {"qd", "u", "p"};
-    case KernelArgs::kQQdU: return {"q", "qd", "u", "p"};
-    case KernelArgs::kXU: return {"x", "u", "p"};
+  std::vector<std::string> names;
+  for (const KernelArray& in : kernel_inputs(a)) names.push_back(in.name);
+  names.push_back("p");
+  return names;
+}
+
+// `indent head(params...)tail`, the parameters filled greedily into lines of at most 97
+// characters, continuation lines aligned after the opening parenthesis.
+std::string wrapped_call(const std::string& indent, const std::string& head,
+                         const std::vector<std::string>& params, const std::string& tail) {
+  constexpr size_t kWidth = 97;
+  std::string text, line = indent + head + "(";
+  const std::string continuation(line.size(), ' ');
+  bool first = true;
+  for (size_t i = 0; i < params.size(); ++i) {
+    const std::string piece = params[i] + (i + 1 < params.size() ? "," : ")" + tail);
+    if (!first && line.size() + 1 + piece.size() > kWidth) {
+      text += line + "\n";
+      line = continuation + piece;
+    } else {
+      line += (first ? "" : " ") + piece;
+    }
+    first = false;
   }
-  return {};
+  return text + line;
+}
+
+// The signature of a kernel: with array extents (declarations, definitions) or as pointers
+// (the Model wrappers), followed by `tail`.
+std::string signature(const KernelInfo& k, const std::string& indent, const std::string& prefix,
+                      bool pointers, const std::string& tail) {
+  std::vector<std::string> params;
+  auto array = [&](const char* constness, const KernelArray& a) {
+    params.push_back(std::string(constness) + "Scalar" +
+                     (pointers ? std::string("* ") + a.name
+                               : std::string(" ") + a.name + "[" + array_length_text(a.length) + "]"));
+  };
+  for (const KernelArray& in : kernel_inputs(k.args)) array("const ", in);
+  params.push_back("const Parameters& p");
+  for (const KernelArray& out : k.outputs) array("", out);
+  return wrapped_call(indent, prefix + (k.scalar ? "Scalar " : "void ") + k.name, params, tail);
+}
+
+std::string doc_comment(const KernelInfo& k) {
+  std::string s = "/// ";
+  for (const char* c = k.doc; *c; ++c) s += *c == '\n' ? std::string("\n/// ") : std::string(1, *c);
+  return s + "\n";
+}
+
+// The call a Model wrapper makes: ns::name(arguments).
+std::string forwarding_call(const KernelInfo& k, const std::string& ns) {
+  std::string s = std::string(k.scalar ? "return " : "") + ns + "::" + k.name + "(";
+  for (const std::string& a : kernel_args(k.args)) s += a + ", ";
+  for (const KernelArray& out : k.outputs) s += std::string(out.name) + ", ";
+  return s.substr(0, s.size() - 2) + ");";
 }
 
 class KernelWriter {
  public:
   KernelWriter(const Slp& slp, const Kernel& k, bool fp32, bool fused_trig)
-      : slp_(slp), k_(k), fp32_(fp32), fused_trig_(fused_trig) {}
+      : slp_(slp), k_(k), info_(k.info()), fp32_(fp32), fused_trig_(fused_trig) {}
 
   bool used_sin_cos() const { return used_sin_cos_; }
 
@@ -63,7 +110,7 @@ class KernelWriter {
     std::set<std::string> used;
     for (int id : ids)
       if (slp_.node(id).op == Op::kInput) used.insert(input_array(slp_.inputs()[slp_.node(id).input]));
-    for (const std::string& a : kernel_args(k_.args))
+    for (const std::string& a : kernel_args(info_.args))
       if (!used.count(a)) os << "  (void)" << a << ";\n";
     // sin and cos of the same argument: one call of sin_cos() for both.
     std::map<int, int> sin_of, cos_of;  // argument node -> sin / cos node
@@ -90,14 +137,15 @@ class KernelWriter {
       os << "  const Scalar " << name << " = " << expression(n) << ";\n";
     }
     for (const KernelOutput& o : k_.outputs)
-      os << "  " << o.array << "[" << o.index << "] = " << operand(o.node) << ";\n";
+      os << "  " << info_.outputs[o.array].name << "[" << o.index << "] = " << operand(o.node)
+         << ";\n";
     if (k_.result >= 0) os << "  return " << operand(k_.result) << ";\n";
     return os.str();
   }
 
  private:
   std::string input_array(const SlpInput& in) const {
-    const bool x = k_.args == KernelArgs::kXU;
+    const bool x = info_.args == KernelArgs::kXU;
     switch (in.kind) {
       case SlpInput::Kind::kQ: return x ? "x" : "q";
       case SlpInput::Kind::kQd: return x ? "x" : "qd";
@@ -108,7 +156,7 @@ class KernelWriter {
   }
 
   std::string input_text(const SlpInput& in) const {
-    const bool x = k_.args == KernelArgs::kXU;
+    const bool x = info_.args == KernelArgs::kXU;
     switch (in.kind) {
       case SlpInput::Kind::kQ:
         return x ? "x[" + std::to_string(2 * in.index) + "]" : "q[" + std::to_string(in.index) + "]";
@@ -140,10 +188,15 @@ class KernelWriter {
       case Op::kNeg: return "-" + operand(n.a);
       case Op::kSin: return "std::sin(" + operand(n.a) + ")";
       case Op::kCos: return "std::cos(" + operand(n.a) + ")";
-      case Op::kCall:
-        if (n.function == "pow")
-          return "std::pow(" + operand(n.a) + ", " + cpp_literal(n.exponent, fp32_) + ")";
-        return "std::" + n.function + "(" + operand(n.a) + ")";
+      case Op::kPow:
+        return "std::pow(" + operand(n.a) + ", " + cpp_literal(n.value, fp32_) + ")";
+      case Op::kCallSin:
+      case Op::kCallCos:
+      case Op::kTan:
+      case Op::kExp:
+      case Op::kLog:
+      case Op::kSqrt:
+      case Op::kAbs: return std::string("std::") + call_name(n.op) + "(" + operand(n.a) + ")";
       case Op::kConst:
       case Op::kInput: break;
     }
@@ -152,6 +205,7 @@ class KernelWriter {
 
   const Slp& slp_;
   const Kernel& k_;
+  const KernelInfo& info_;
   bool fp32_, fused_trig_;
   bool used_sin_cos_ = false;
   std::map<int, std::string> temps_;
@@ -164,8 +218,8 @@ std::string op_count_table(const std::map<std::string, OpCounts>& counts,
   std::snprintf(line, sizeof line, "//   %-20s %6s %6s %6s %6s\n", "kernel", "mul", "add", "div", "trig");
   os << line;
   for (const Kernel& k : kernels) {
-    const OpCounts& c = counts.at(k.name);
-    std::snprintf(line, sizeof line, "//   %-20s %6d %6d %6d %6d%s\n", k.name.c_str(),
+    const OpCounts& c = counts.at(k.info().name);
+    std::snprintf(line, sizeof line, "//   %-20s %6d %6d %6d %6d%s\n", k.info().name,
                   c.multiplications, c.additions, c.divisions, c.trigonometric,
                   c.other_calls ? (" + " + std::to_string(c.other_calls) + " other calls").c_str() : "");
     os << line;
@@ -207,13 +261,22 @@ GeneratedFiles emit_cpp(const SymbolicModel& M, const Program& P, const EmitOpti
   TemplateValues v;
   std::map<std::string, OpCounts> counts;
   bool sin_cos = false;
+  std::vector<std::string> declarations, definitions, wrappers;
   for (const Kernel& k : P.kernels) {
+    const KernelInfo& info = k.info();
     KernelWriter w(P.slp, k, fp32, options.codegen.fused_trig);
     OpCounts c;
-    v.text["BODY_" + k.name] = w.body(c);
-    counts[k.name] = c;
+    const std::string body = w.body(c);
+    counts[info.name] = c;
     sin_cos = sin_cos || w.used_sin_cos();
+    declarations.push_back(doc_comment(info) + signature(info, "", "", false, " noexcept;"));
+    definitions.push_back(signature(info, "", "", false, " noexcept {") + "\n" + body + "}");
+    wrappers.push_back(signature(info, "  ", "static ", true, " noexcept {") + "\n    " +
+                       forwarding_call(info, base) + "\n  }");
   }
+  v.text["KERNEL_DECLARATIONS"] = join(declarations, "\n");
+  v.text["KERNEL_DEFINITIONS"] = join(definitions, "\n\n");
+  v.text["MODEL_WRAPPERS"] = join(wrappers, "\n");
 
   std::string file = spec.source_path;
   const size_t slash = file.find_last_of('/');

@@ -2,29 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
+#include <stdexcept>
 
 namespace furuta {
-namespace {
 
-std::uint64_t bits(double v) {
-  if (v == 0.0) v = 0.0;  // one zero
-  std::uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
+const char* call_name(Op op) {
+  switch (op) {
+    case Op::kCallSin: return "sin";
+    case Op::kCallCos: return "cos";
+    case Op::kTan: return "tan";
+    case Op::kExp: return "exp";
+    case Op::kLog: return "log";
+    case Op::kSqrt: return "sqrt";
+    case Op::kAbs: return "abs";
+    case Op::kPow: return "pow";
+    default: break;
+  }
+  throw std::invalid_argument("call_name: not a call operation");
 }
 
-}  // namespace
-
-int Slp::intern(const SlpNode& n) {
-  const auto key = std::make_tuple(static_cast<int>(n.op), n.a, n.b, n.input,
-                                   bits(n.op == Op::kConst ? n.value : n.exponent), n.function);
-  auto it = index_.find(key);
-  if (it != index_.end()) return it->second;
-  const int id = size();
-  nodes_.push_back(n);
-  index_.emplace(key, id);
-  return id;
+Op call_op(const std::string& function) {
+  for (Op op : {Op::kCallSin, Op::kCallCos, Op::kTan, Op::kExp, Op::kLog, Op::kSqrt, Op::kAbs,
+                Op::kPow})
+    if (function == call_name(op)) return op;
+  throw std::invalid_argument("no operation for the function " + function +
+                              " (supported: sin, cos, tan, exp, log, abs, sqrt, pow)");
 }
 
 int Slp::constant(double v) {
@@ -141,12 +143,12 @@ int Slp::cos(int a) {
   return intern(n);
 }
 
-int Slp::call(const std::string& function, int a, double exponent) {
+int Slp::call(Op op, int a, double exponent) {
+  call_name(op);  // throws for an operation that is not a call
   SlpNode n;
-  n.op = Op::kCall;
+  n.op = op;
   n.a = a;
-  n.function = function;
-  n.exponent = exponent;
+  n.value = op == Op::kPow ? exponent : 0.0;
   return intern(n);
 }
 
@@ -179,8 +181,16 @@ OpCounts count_ops(const Slp& slp, const std::vector<int>& nodes) {
       case Op::kDiv: ++c.divisions; break;
       case Op::kSin:
       case Op::kCos: ++c.trigonometric; break;
-      case Op::kCall: ++c.other_calls; break;
-      default: break;
+      case Op::kCallSin:
+      case Op::kCallCos:
+      case Op::kTan:
+      case Op::kExp:
+      case Op::kLog:
+      case Op::kSqrt:
+      case Op::kAbs:
+      case Op::kPow: ++c.other_calls; break;
+      case Op::kConst:
+      case Op::kInput: break;
     }
   }
   return c;

@@ -174,8 +174,8 @@ int SlpBuilder::var_node(int var) {
     }
     case VarKind::kAtom: {
       const int arg = build_poly(v.args.at(0));
-      node = v.function == "pow" ? slp_.call("pow", arg, v.exponent.to_double())
-                                 : slp_.call(v.function, arg);
+      const Op op = call_op(v.function);
+      node = slp_.call(op, arg, op == Op::kPow ? v.exponent.to_double() : 0.0);
       break;
     }
     case VarKind::kConstantSin:

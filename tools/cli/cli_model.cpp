@@ -2,14 +2,15 @@
 
 #include <cmath>
 
-#include "furuta/tools/tape_export.hpp"
+#include "furuta/tools/plant_from_spec.hpp"
+#include "furuta/tools/program_model.hpp"
 #include "furuta/runtime/control/linearize.hpp"
 
 namespace furuta::cli {
 
 LoadedModel load_model(const SpecOptions& options) {
   LoadedModel m{load(options), nullptr, {}};
-  m.model = std::make_unique<TapeModel>(make_tape(m.spec));
+  m.model = std::make_unique<ProgramModel>(make_program_model(m.spec));
   m.plant = to_plant_spec(m.spec);
   return m;
 }

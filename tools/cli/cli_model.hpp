@@ -1,5 +1,5 @@
-// A spec read at run time as a runtime model: the generated kernels as a tape
-// (TapeModel, no compiler needed), the plant data, and the operating point named by --at.
+// A spec read at run time as a runtime model: the generated kernels interpreted
+// (ProgramModel, no compiler needed), the plant data, and the operating point named by --at.
 #pragma once
 
 #include <memory>
@@ -7,13 +7,13 @@
 
 #include "cli_common.hpp"
 #include "furuta/runtime/model/plant_spec.hpp"
-#include "furuta/tools/tape.hpp"
+#include "furuta/tools/program_model.hpp"
 
 namespace furuta::cli {
 
 struct LoadedModel {
   ModelSpec spec;
-  std::unique_ptr<TapeModel> model;
+  std::unique_ptr<ProgramModel> model;
   PlantSpec plant;
 };
 

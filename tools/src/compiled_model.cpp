@@ -29,53 +29,33 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-// extern "C" wrappers with the default Parameters of namespace ns.
+// One extern "C" entry point per kernel, ns_<kernel>(in, out), with the default Parameters
+// of namespace ns.
 std::string shim(const std::string& ns) {
   std::string s = "#include \"" + ns + ".hpp\"\n"
                   "extern \"C\" {\n";
-  auto fn = [&](const std::string& ret, const std::string& name, const std::string& params,
-                const std::string& args) {
-    s += ret + " " + ns + "_" + name + "(" + params + ") { " + (ret == "void" ? "" : "return ") +
-         ns + "::" + name + "(" + args + "); }\n";
-  };
-  const std::string P = ns + "::Parameters{}";
-  fn("void", "mass_matrix", "const double* q, double* H", "q, " + P + ", H");
-  fn("void", "bias_forces", "const double* q, const double* qd, double* h", "q, qd, " + P + ", h");
-  fn("void", "gravity_forces", "const double* q, double* g", "q, " + P + ", g");
-  fn("void", "generalized_forces", "const double* qd, const double* u, double* Q",
-     "qd, u, " + P + ", Q");
-  fn("void", "coriolis_matrix", "const double* q, const double* qd, double* C",
-     "q, qd, " + P + ", C");
-  fn("void", "forward_dynamics", "const double* q, const double* qd, const double* u, double* qdd",
-     "q, qd, u, " + P + ", qdd");
-  fn("void", "dynamics", "const double* x, const double* u, double* xdot", "x, u, " + P + ", xdot");
-  fn("void", "dynamics_jacobians",
-     "const double* x, const double* u, double* xdot, double* A, double* B",
-     "x, u, " + P + ", xdot, A, B");
-  fn("double", "kinetic_energy", "const double* q, const double* qd", "q, qd, " + P);
-  fn("double", "potential_energy", "const double* q", "q, " + P);
+  for (const KernelInfo& k : kernel_table()) {
+    std::string args;
+    const size_t nin = kernel_inputs(k.args).size();
+    for (size_t i = 0; i < nin; ++i) args += "in[" + std::to_string(i) + "], ";
+    args += ns + "::Parameters{}";
+    for (size_t i = 0; i < k.outputs.size(); ++i) args += ", out[" + std::to_string(i) + "]";
+    const std::string call = ns + "::" + k.name + "(" + args + ");";
+    s += "double " + ns + "_" + k.name + "(const double* const* in, double* const*" +
+         (k.outputs.empty() ? "" : " out") + ") { " + (k.scalar ? "return " + call : call + " return 0;") +
+         " }\n";
+  }
   return s + "}\n";
-}
-
-template <class F>
-void bind_symbol(void* handle, const std::string& name, F& target) {
-  void* sym = dlsym(handle, name.c_str());
-  if (!sym) throw std::runtime_error("compiled model: missing symbol " + name);
-  target = reinterpret_cast<F>(sym);
 }
 
 CompiledFunctions load(void* h, const std::string& ns) {
   CompiledFunctions f;
-  bind_symbol(h, ns + "_mass_matrix", f.mass_matrix);
-  bind_symbol(h, ns + "_bias_forces", f.bias_forces);
-  bind_symbol(h, ns + "_gravity_forces", f.gravity_forces);
-  bind_symbol(h, ns + "_generalized_forces", f.generalized_forces);
-  bind_symbol(h, ns + "_coriolis_matrix", f.coriolis_matrix);
-  bind_symbol(h, ns + "_forward_dynamics", f.forward_dynamics);
-  bind_symbol(h, ns + "_dynamics", f.dynamics);
-  bind_symbol(h, ns + "_dynamics_jacobians", f.dynamics_jacobians);
-  bind_symbol(h, ns + "_kinetic_energy", f.kinetic_energy);
-  bind_symbol(h, ns + "_potential_energy", f.potential_energy);
+  for (const KernelInfo& k : kernel_table()) {
+    const std::string name = ns + "_" + k.name;
+    void* sym = dlsym(h, name.c_str());
+    if (!sym) throw std::runtime_error("compiled model: missing symbol " + name);
+    f.kernels[static_cast<int>(k.id)] = reinterpret_cast<CompiledKernel>(sym);
+  }
   return f;
 }
 

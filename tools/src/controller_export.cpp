@@ -3,7 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "furuta/tools/tape_export.hpp"
+#include "furuta/tools/plant_from_spec.hpp"
+#include "furuta/tools/program_model.hpp"
 #include "furuta/runtime/control/c2d.hpp"
 #include "furuta/runtime/estimation/estimators.hpp"
 #include "furuta/runtime/control/linearize.hpp"
@@ -48,7 +49,7 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
   const bool fp32 = cfg.single_precision;
 
   // The model the controller is designed on (double precision, the spec's parameters).
-  const TapeModel model(make_tape(spec));
+  const ProgramModel model = make_program_model(spec);
   const PlantSpec plant = to_plant_spec(spec);
   const int nq = model.num_joints(), nx = model.num_states();
   if (model.num_inputs() != 1)

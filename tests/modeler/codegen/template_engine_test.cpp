@@ -34,7 +34,7 @@ TEST(TemplateEngine, ErrorsNameTheTemplate) {
 
 TEST(TemplateEngine, ShippedTemplatesAreEmbedded) {
   EXPECT_NE(embedded_template("model.in.hpp").find("{{NAMESPACE}}"), std::string::npos);
-  EXPECT_NE(embedded_template("model.in.cpp").find("{{BODY_dynamics}}"), std::string::npos);
+  EXPECT_NE(embedded_template("model.in.cpp").find("{{KERNEL_DEFINITIONS}}"), std::string::npos);
   EXPECT_THROW(embedded_template("nope.in.hpp"), std::out_of_range);
 }
 

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "furuta/modeler/spec.hpp"
-#include "furuta/tools/tape_export.hpp"
+#include "furuta/tools/plant_from_spec.hpp"
 #include "furuta/runtime/model/generated_model.hpp"
 #include "furuta/runtime/simulation/plant.hpp"
 #include "furuta/runtime/simulation/simulation_log.hpp"

@@ -1,4 +1,4 @@
 # The interpreted kernels of a spec read at run time against the compiled generated code.
-furuta_add_gtest(tape_test SOURCES tape_test.cpp
+furuta_add_gtest(program_model_test SOURCES program_model_test.cpp
                  LIBS furuta::tools furuta::furuta_single furuta::furuta_double furuta::furuta_triple)
 furuta_add_gtest(dh_table_from_spec_test SOURCES dh_table_from_spec_test.cpp LIBS furuta::tools)

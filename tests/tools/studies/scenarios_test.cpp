@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "furuta/modeler/spec.hpp"
-#include "furuta/tools/tape_export.hpp"
+#include "furuta/tools/plant_from_spec.hpp"
 #include "furuta/runtime/model/generated_model.hpp"
 #include "furuta_double.hpp"
 #include "furuta_single.hpp"

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "furuta/modeler/spec.hpp"
-#include "furuta/tools/tape_export.hpp"
+#include "furuta/tools/plant_from_spec.hpp"
 #include "furuta/runtime/model/generated_model.hpp"
 #include "furuta/tools/studies/scenarios.hpp"
 #include "furuta/runtime/control/supervisor.hpp"

@@ -11,11 +11,15 @@
 //   ∂q̈/∂q_k = H⁻¹ (∂(Q − h − g)/∂q_k − (∂H/∂q_k) q̈),   ∂q̈/∂q̇_k = H⁻¹ ∂(Q − h)/∂q̇_k,
 //   ∂q̈/∂u = H⁻¹ B,
 // with the same factorisation for every right-hand side.
+//
+// The kernels themselves (names, signatures, output arrays) are listed in kernel_table.hpp;
+// build_program (codegen.cpp) computes the nodes of each.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "furuta/modeler/kernel_table.hpp"
 #include "furuta/modeler/poly.hpp"
 #include "furuta/modeler/slp.hpp"
 #include "furuta/modeler/symbolic_model.hpp"
@@ -31,36 +35,31 @@ struct CodegenOptions {
   enum class Basis { kAuto, kCumulative, kJoint } basis = Basis::kCumulative;
 };
 
-/// How a kernel receives the state.
-enum class KernelArgs {
-  kQ,        ///< (q, p)
-  kQQd,      ///< (q, qd, p)
-  kQdU,      ///< (qd, u, p)
-  kQQdU,     ///< (q, qd, u, p)
-  kXU,       ///< (x, u, p), x = [q0, qd0, q1, qd1, …]
-};
-
+/// One element of an output array of a kernel.
 struct KernelOutput {
-  std::string array;  ///< output argument name
-  int index = 0;
+  int array = 0;  ///< index into the kernel's KernelInfo::outputs
+  int index = 0;  ///< element of that array (row-major)
   int node = 0;
 };
 
+/// The nodes of one kernel of kernel_table().
 struct Kernel {
-  std::string name;
-  KernelArgs args = KernelArgs::kQ;
-  std::vector<KernelOutput> outputs;  ///< array outputs, in argument order
+  KernelId id = KernelId::kMassMatrix;
+  std::vector<KernelOutput> outputs;  ///< every element of every output array, in order
   int result = -1;                    ///< node returned as the function's value, or −1
-  std::string brief;                  ///< one-line description for the generated header
+  const KernelInfo& info() const { return kernel_info(id); }
 };
 
 struct Program {
   Slp slp;
-  std::vector<Kernel> kernels;
-  const Kernel& kernel(const std::string& name) const;
+  std::vector<Kernel> kernels;  ///< one per KernelId, indexed by it
+  const Kernel& kernel(KernelId id) const { return kernels[static_cast<int>(id)]; }
+  /// Throws std::out_of_range for an unknown name.
+  const Kernel& kernel(const std::string& name) const { return kernel(kernel_info(name).id); }
 };
 
-/// Builds every kernel of the model on one Slp.
+/// Builds every kernel of kernel_table() on one Slp. Throws std::logic_error if a kernel of
+/// the table is not built or its outputs do not have the table's lengths.
 Program build_program(const SymbolicModel& model, const CodegenOptions& options);
 
 /// Exact values of every parameter (derived ones resolved), as a GiNaC substitution map.

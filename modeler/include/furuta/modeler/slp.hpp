@@ -2,29 +2,57 @@
 // kernels are emitted from, with common subexpressions shared.
 //
 // Nodes are created through the builder methods only, which fold constants (x+0, x·1, x·0,
-// −(−x), numeric operands) and hash-cons: asking twice for the same operation on the same
-// operands returns the same node, so every subexpression is computed once across all
-// kernels built on one Slp (the model's single common-subexpression pass). Operands of
+// −(−x), numeric operands) and share equal subexpressions (CommonSubexpressions, cse.hpp):
+// every subexpression is computed once across all kernels built on one Slp. Operands of
 // commutative operations are put in a canonical order. Node ids grow in dependency order.
+//
+// The program is both what emit_cpp prints as C++ and what furuta::ProgramModel
+// interprets at run time: one operation per node, no other representation.
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <string>
-#include <tuple>
 #include <vector>
+
+#include "furuta/modeler/cse.hpp"
 
 namespace furuta {
 
-enum class Op : std::uint8_t { kConst, kInput, kAdd, kSub, kMul, kDiv, kNeg, kSin, kCos, kCall };
+/// The operation of a node. Unary operations read a, binary ones a and b.
+enum class Op : std::uint8_t {
+  kConst,  ///< the number `value`
+  kInput,  ///< Slp::inputs()[input]
+  kAdd,    ///< a + b
+  kSub,    ///< a − b
+  kMul,    ///< a · b
+  kDiv,    ///< a / b
+  kNeg,    ///< −a
+  kSin,    ///< sin a of an angle (folded for constants; generated code may pair it with kCos
+           ///< of the same angle into one sin_cos call)
+  kCos,    ///< cos a of an angle, as kSin
+  // <cmath> functions of parameter expressions, called as they are (never folded, never
+  // paired, counted among "other calls"):
+  kCallSin,  ///< std::sin(a)
+  kCallCos,  ///< std::cos(a)
+  kTan,      ///< std::tan(a)
+  kExp,      ///< std::exp(a)
+  kLog,      ///< std::log(a), natural logarithm
+  kSqrt,     ///< std::sqrt(a)
+  kAbs,      ///< std::abs(a)
+  kPow,      ///< std::pow(a, value): a real power, the exponent in `value`
+};
+
+/// The <cmath> name of a call operation (kCallSin … kPow), e.g. "tan" or "pow".
+const char* call_name(Op op);
+/// The call operation of a function name as GiNaC spells it ("sin", "tan", "exp", "log",
+/// "abs", "sqrt", "pow"); throws std::invalid_argument for any other name.
+Op call_op(const std::string& function);
 
 struct SlpNode {
   Op op = Op::kConst;
-  int a = -1, b = -1;       ///< operands (node ids)
-  double value = 0.0;       ///< kConst
-  int input = -1;           ///< kInput: index into Slp::inputs()
-  std::string function;     ///< kCall: a <cmath> function of one argument, or "pow"
-  double exponent = 0.0;    ///< kCall "pow": the exponent
+  int a = -1, b = -1;  ///< operands (node ids)
+  int input = -1;      ///< kInput: index into Slp::inputs()
+  double value = 0.0;  ///< kConst: the number; kPow: the exponent; otherwise 0
 };
 
 /// An input of the program: a joint angle, velocity, input torque or parameter.
@@ -45,7 +73,8 @@ class Slp {
   int neg(int a);
   int sin(int a);
   int cos(int a);
-  int call(const std::string& function, int a, double exponent = 0.0);
+  /// A call operation (kCallSin … kPow) of a; `exponent` for kPow only.
+  int call(Op op, int a, double exponent = 0.0);
 
   const SlpNode& node(int id) const { return nodes_[id]; }
   int size() const { return static_cast<int>(nodes_.size()); }
@@ -55,10 +84,10 @@ class Slp {
   }
 
  private:
-  int intern(const SlpNode& n);
+  int intern(const SlpNode& n) { return cse_.intern(n, nodes_); }
   std::vector<SlpNode> nodes_;
   std::vector<SlpInput> inputs_;
-  std::map<std::tuple<int, int, int, int, std::uint64_t, std::string>, int> index_;
+  CommonSubexpressions cse_;
 };
 
 /// Operation counts of a set of nodes (those a kernel needs).
@@ -67,7 +96,7 @@ struct OpCounts {
   int additions = 0;        ///< additions and subtractions
   int divisions = 0;
   int trigonometric = 0;    ///< sin and cos calls
-  int other_calls = 0;      ///< sqrt, pow with a non-integer exponent, …
+  int other_calls = 0;      ///< kCallSin … kPow: sqrt, pow with a non-integer exponent, …
 };
 
 /// The nodes needed to compute `outputs`, in dependency (id) order.

@@ -1,4 +1,5 @@
-// The kernels of a generated model, assembled on one Slp (see codegen.hpp for the math).
+// The kernels of a generated model, assembled on one Slp (see codegen.hpp for the math and
+// kernel_table.hpp for the list of kernels).
 #include <stdexcept>
 
 #include "furuta/modeler/codegen.hpp"
@@ -44,21 +45,41 @@ std::vector<int> solve(Slp& s, const Ldlt& f, const std::vector<int>& b) {
   return y;
 }
 
-Kernel vector_kernel(const std::string& name, KernelArgs args, const std::string& array,
-                     const std::vector<int>& nodes, const std::string& brief) {
-  Kernel k{name, args, {}, -1, brief};
-  for (size_t i = 0; i < nodes.size(); ++i)
-    k.outputs.push_back({array, static_cast<int>(i), nodes[i]});
+Kernel array_kernel(KernelId id, const std::vector<std::vector<int>>& arrays) {
+  Kernel k;
+  k.id = id;
+  for (size_t a = 0; a < arrays.size(); ++a)
+    for (size_t i = 0; i < arrays[a].size(); ++i)
+      k.outputs.push_back({static_cast<int>(a), static_cast<int>(i), arrays[a][i]});
   return k;
 }
 
-}  // namespace
-
-const Kernel& Program::kernel(const std::string& name) const {
-  for (const Kernel& k : kernels)
-    if (k.name == name) return k;
-  throw std::out_of_range("no kernel named " + name);
+Kernel scalar_kernel(KernelId id, int node) {
+  Kernel k;
+  k.id = id;
+  k.result = node;
+  return k;
 }
+
+// Every kernel of the table, in its place, with outputs of the table's lengths.
+void check_against_table(const Program& P, const ModelSizes& sizes) {
+  if (static_cast<int>(P.kernels.size()) != kNumKernels)
+    throw std::logic_error("build_program: not every kernel of the table is built");
+  for (int i = 0; i < kNumKernels; ++i) {
+    const Kernel& k = P.kernels[i];
+    const KernelInfo& info = kernel_table()[i];
+    if (static_cast<int>(k.id) != i)
+      throw std::logic_error(std::string("build_program: kernel ") + info.name + " not built");
+    if (info.scalar != (k.result >= 0))
+      throw std::logic_error(std::string("build_program: result of ") + info.name);
+    size_t expected = 0;
+    for (const KernelArray& a : info.outputs) expected += array_length(a.length, sizes);
+    if (k.outputs.size() != expected)
+      throw std::logic_error(std::string("build_program: output lengths of ") + info.name);
+  }
+}
+
+}  // namespace
 
 Program build_program(const SymbolicModel& M, const CodegenOptions& options) {
   if (M.dh_dq.empty()) throw std::invalid_argument("build_program: model derived without Jacobians");
@@ -129,34 +150,24 @@ Program build_program(const SymbolicModel& M, const CodegenOptions& options) {
   for (const Vec3& p : M.com_positions)
     for (const GiNaC::ex& c : p) coms.push_back(b.build(c));
 
-  using A_ = KernelArgs;
-  P.kernels.push_back(vector_kernel("mass_matrix", A_::kQ, "H", H,
-                                    "Mass matrix H(q), n×n row-major."));
-  P.kernels.push_back(vector_kernel("bias_forces", A_::kQQd, "h", h,
-                                    "Coriolis and centrifugal vector h(q, qd)."));
-  P.kernels.push_back(vector_kernel("gravity_forces", A_::kQ, "g", g,
-                                    "Gravity vector g(q) = dU/dq."));
-  P.kernels.push_back(vector_kernel("generalized_forces", A_::kQdU, "Q", Q,
-                                    "Generalised forces Q = B u - b .* qd."));
-  P.kernels.push_back(vector_kernel("coriolis_matrix", A_::kQQd, "C", C,
-                                    "Coriolis matrix C(q, qd) from the Christoffel symbols "
-                                    "(h = C qd, dH/dt - 2C skew-symmetric), n×n row-major."));
-  P.kernels.push_back(vector_kernel("forward_dynamics", A_::kQQdU, "qdd", qdd,
-                                    "Joint accelerations solving H qdd = Q - h - g."));
-  P.kernels.push_back(vector_kernel("dynamics", A_::kXU, "xdot", xdot,
-                                    "State derivative f(x, u), x = [q0, qd0, q1, qd1, ...]."));
-  Kernel jac = vector_kernel("dynamics_jacobians", A_::kXU, "xdot", xdot,
-                             "f(x, u) with df/dx (nx×nx row-major) and df/du (nx×nu row-major).");
-  for (int i = 0; i < nx * nx; ++i) jac.outputs.push_back({"A", i, A[i]});
-  for (int i = 0; i < nx * m; ++i) jac.outputs.push_back({"B", i, Bm[i]});
-  P.kernels.push_back(jac);
-  P.kernels.push_back(Kernel{"kinetic_energy", A_::kQQd, {}, T, "Kinetic energy T = qd' H qd / 2."});
-  P.kernels.push_back(Kernel{"potential_energy", A_::kQ, {}, U, "Potential energy U (zero at z = 0)."});
-  P.kernels.push_back(Kernel{"total_energy", A_::kQQd, {}, s.add(T, U), "Total energy T + U."});
-  P.kernels.push_back(vector_kernel("frame_origins", A_::kQ, "P", frames,
-                                    "Origins of frames 0..R in the base frame, (R+1)×3 row-major."));
-  P.kernels.push_back(vector_kernel("com_positions", A_::kQ, "P", coms,
-                                    "Centres of mass of the bodies in the base frame, bodies×3."));
+  using K = KernelId;
+  P.kernels.resize(kNumKernels);
+  auto put = [&](Kernel k) { P.kernels[static_cast<int>(k.id)] = std::move(k); };
+  put(array_kernel(K::kMassMatrix, {H}));
+  put(array_kernel(K::kBiasForces, {h}));
+  put(array_kernel(K::kGravityForces, {g}));
+  put(array_kernel(K::kGeneralizedForces, {Q}));
+  put(array_kernel(K::kCoriolisMatrix, {C}));
+  put(array_kernel(K::kForwardDynamics, {qdd}));
+  put(array_kernel(K::kDynamics, {xdot}));
+  put(array_kernel(K::kDynamicsJacobians, {xdot, A, Bm}));
+  put(scalar_kernel(K::kKineticEnergy, T));
+  put(scalar_kernel(K::kPotentialEnergy, U));
+  put(scalar_kernel(K::kTotalEnergy, s.add(T, U)));
+  put(array_kernel(K::kFrameOrigins, {frames}));
+  put(array_kernel(K::kComPositions, {coms}));
+  check_against_table(P, ModelSizes{n, m, static_cast<int>(M.frame_origins.size()),
+                                    static_cast<int>(M.com_positions.size())});
   return P;
 }
 
