@@ -7,8 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "furuta/tools/tape_export.hpp"
 #include "furuta/firmware/conventions.hpp"
+#include "furuta/tools/plant_from_spec.hpp"
+#include "furuta/tools/program_model.hpp"
 #include "furuta/runtime/control/c2d.hpp"
 #include "furuta/runtime/estimation/estimators.hpp"
 #include "furuta/runtime/control/linearize.hpp"
@@ -18,10 +19,6 @@
 #include "furuta/modeler/template_engine.hpp"
 
 namespace furuta {
-
-// The header-only controller's files (firmware/include/furuta/firmware/), embedded in the
-// modeler's library as text by cmake/EmbedTemplates.cmake.
-const std::vector<std::pair<std::string, std::string>>& embedded_firmware_headers();
 
 namespace {
 
@@ -59,7 +56,7 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
   const bool fp32 = cfg.single_precision;
 
   // The model the controller is designed on (double precision, the spec's parameters).
-  const TapeModel model(make_tape(spec));
+  const ProgramModel model = make_program_model(spec);
   const PlantSpec plant = to_plant_spec(spec);
   const int nq = model.num_joints(), nx = model.num_states();
   if (model.num_inputs() != 1)

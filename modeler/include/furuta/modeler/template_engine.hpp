@@ -10,6 +10,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace furuta {
 
@@ -24,5 +26,11 @@ std::string render_template(const std::string& name, const std::string& source,
 /// The text of a template shipped in templates/ and embedded at build time, by file name
 /// (e.g. "model.in.hpp"). Throws std::out_of_range for an unknown name.
 const std::string& embedded_template(const std::string& name);
+
+/// The header-only firmware controller's files (firmware/include/furuta/firmware/), embedded as
+/// text at build time (cmake/EmbedTemplates.cmake), as (file name, text) pairs in name order,
+/// for `furuta generate --controller` to write next to the exported controller. The modeler
+/// only carries their text; it never includes them.
+const std::vector<std::pair<std::string, std::string>>& embedded_firmware_headers();
 
 }  // namespace furuta
