@@ -76,7 +76,7 @@ LOOP = [
 REALTIME = [
     ("run_10s", "one 10 s run of `sensor-noise` (σ_v = 0.01 rad)", 10.0),
     ("scenario_sensor_noise", "`run_scenario(\"sensor-noise\")`, generated model", 30.0),
-    ("scenario_sensor_noise_tape", "`run_scenario(\"sensor-noise\")`, `TapeModel`", 30.0),
+    ("scenario_sensor_noise_tape", "`run_scenario(\"sensor-noise\")`, `ProgramModel`", 30.0),
 ]
 BATCH = [("threads1", 1), ("threads2", 2)]
 BATCH_RUNS = 1000

@@ -12,4 +12,4 @@ add_test(NAME architecture_layering_detects_violations
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/violation
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(architecture_layering_detects_violations PROPERTIES
-  PASS_REGULAR_EXPRESSION "modeler/src/uses_runtime.cpp: #include \"furuta/runtime/model/model.hpp\".*runtime/src/uses_ginac.cpp: #include <ginac/ginac.h>")
+  PASS_REGULAR_EXPRESSION "modeler/src/uses_runtime.cpp: #include \"furuta/runtime/model/model.hpp\".*runtime/src/uses_ginac.cpp: #include <ginac/ginac.h>.*firmware/include/uses_eigen.hpp: #include <Eigen/Dense>")

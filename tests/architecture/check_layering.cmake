@@ -1,7 +1,9 @@
 # The libraries' dependencies run one way (docs/architecture.md):
 #   modeler/  includes nothing of the runtime or the tools, no SUNDIALS (Eigen, a header-only
 #             library, serves its numeric evaluation);
-#   runtime/  includes nothing of the modeler or the tools, no GiNaC, no yaml-cpp;
+#   runtime/  includes nothing of the modeler or the tools, no GiNaC, no yaml-cpp (it may
+#             include the dependency-free firmware controller);
+#   firmware/ includes nothing of furuta's libraries, no Eigen, no GiNaC;
 #   and the CMake targets link accordingly (LINKS_FILE: one "target: libraries" per line).
 # Usage: cmake -DROOT=<source tree> [-DLINKS_FILE=<file>] -P check_layering.cmake
 # Fails (FATAL_ERROR) naming each offending file, line and include.
@@ -17,7 +19,12 @@ set(rules
   "runtime|furuta/modeler/|the modeler"
   "runtime|furuta/tools/|the tools layer"
   "runtime|ginac|GiNaC (a modeler dependency)"
-  "runtime|yaml-cpp|yaml-cpp (spec files are the modeler's)")
+  "runtime|yaml-cpp|yaml-cpp (spec files are the modeler's)"
+  "firmware|furuta/runtime/|the runtime"
+  "firmware|furuta/modeler/|the modeler"
+  "firmware|furuta/tools/|the tools layer"
+  "firmware|Eigen/|Eigen (firmware is dependency-free)"
+  "firmware|ginac|GiNaC (firmware is dependency-free)")
 
 set(violations "")
 foreach(rule IN LISTS rules)

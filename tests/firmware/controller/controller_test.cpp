@@ -16,7 +16,7 @@
 #include "furuta/runtime/simulation/firmware_controller.hpp"
 #include "furuta/runtime/simulation/plant.hpp"
 #include "furuta/runtime/simulation/simulation_log.hpp"
-#include "furuta/tools/tape_export.hpp"
+#include "furuta/tools/plant_from_spec.hpp"
 #include "furuta_single.hpp"
 #include "fw_float_model.hpp"
 #include "fw_unit_double_controller.hpp"

@@ -20,12 +20,12 @@ namespace {
 template <class M>
 void compare(const std::string& example) {
   const ModelSpec spec = load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/" + example + ".yaml");
-  const ProgramModel tape = make_program_model(spec);
+  const ProgramModel interpreted = make_program_model(spec);
   const GeneratedModel<M> gen;
-  ASSERT_EQ(tape.num_joints(), gen.num_joints());
-  ASSERT_EQ(tape.num_inputs(), gen.num_inputs());
-  EXPECT_EQ(tape.joint_names(), gen.joint_names());
-  EXPECT_EQ(tape.name(), gen.name());
+  ASSERT_EQ(interpreted.num_joints(), gen.num_joints());
+  ASSERT_EQ(interpreted.num_inputs(), gen.num_inputs());
+  EXPECT_EQ(interpreted.joint_names(), gen.joint_names());
+  EXPECT_EQ(interpreted.name(), gen.name());
   const int nx = gen.num_states(), nu = gen.num_inputs();
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-3, 3);
@@ -35,13 +35,13 @@ void compare(const std::string& example) {
     for (int i = 0; i < nx; ++i) x[i] = U(rng);
     for (int i = 0; i < nu; ++i) u[i] = U(rng);
     Eigen::MatrixXd At, Bt, Ag, Bg;
-    tape.jacobians(x, u, At, Bt);
+    interpreted.jacobians(x, u, At, Bt);
     gen.jacobians(x, u, Ag, Bg);
     worst = std::max(worst, (At - Ag).cwiseAbs().maxCoeff() / Ag.cwiseAbs().maxCoeff());
     worst = std::max(worst, (Bt - Bg).cwiseAbs().maxCoeff() / Bg.cwiseAbs().maxCoeff());
-    worst = std::max(worst, (tape.f(x, u) - gen.f(x, u)).cwiseAbs().maxCoeff() /
+    worst = std::max(worst, (interpreted.f(x, u) - gen.f(x, u)).cwiseAbs().maxCoeff() /
                                 gen.f(x, u).cwiseAbs().maxCoeff());
-    EXPECT_NEAR(tape.energy(x), gen.energy(x), 1e-14 * (1 + std::abs(gen.energy(x))));
+    EXPECT_NEAR(interpreted.energy(x), gen.energy(x), 1e-14 * (1 + std::abs(gen.energy(x))));
   }
   EXPECT_LT(worst, 1e-14) << example;
 }
@@ -52,16 +52,16 @@ TEST(ProgramModel, MatchesGeneratedTriple) { compare<furuta_triple::Model>("furu
 
 TEST(ProgramModel, ParametersCanBeChanged) {
   const ModelSpec spec = load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/furuta_single.yaml");
-  ProgramModel tape = make_program_model(spec);
+  ProgramModel interpreted = make_program_model(spec);
   furuta_single::Parameters p;
   p.m2 = 0.2;
   const GeneratedModel<furuta_single::Model> gen(p);
-  tape.set_parameter("m2", 0.2);
+  interpreted.set_parameter("m2", 0.2);
   Eigen::VectorXd x(4), u(1);
   x << 0.1, 0.2, 0.3, 0.4;
   u << 0.5;
-  EXPECT_LT((tape.f(x, u) - gen.f(x, u)).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_THROW(tape.set_parameter("nope", 1), std::invalid_argument);
+  EXPECT_LT((interpreted.f(x, u) - gen.f(x, u)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_THROW(interpreted.set_parameter("nope", 1), std::invalid_argument);
 }
 
 // Every kernel of the table through ProgramModel::run against the generated functions of

@@ -3,8 +3,8 @@
 // State x = [q0, q̇0, q1, q̇1, …] (nx = 2 nq), input u ∈ ℝ^nu (torques on the actuated
 // joints). Matrices are row-major arrays in the virtual interface (as generated code writes
 // them) and Eigen matrices in the conveniences. Implementations: GeneratedModel<M> (code
-// from `furuta generate`, compiled in) and TapeModel (the same kernels interpreted, for a
-// spec read at run time). All methods are const and thread-safe.
+// from `furuta generate`, compiled in) and, in the tools layer, ProgramModel (the same kernels
+// interpreted, for a spec read at run time). All methods are const and thread-safe.
 #pragma once
 
 #include <Eigen/Dense>
