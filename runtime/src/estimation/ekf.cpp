@@ -72,7 +72,7 @@ void ExtendedKalmanFilter::reset(const ConstVectorRef& x0, const ConstMatrixRef&
   restart();
 }
 
-const Eigen::VectorXd& ExtendedKalmanFilter::do_correct(const ConstVectorRef& y) {
+const Eigen::VectorXd& ExtendedKalmanFilter::do_correct(const Eigen::VectorXd& y) {
   corrector_.correct(x_bar_, P_bar_, y, x_hat_, P_hat_);
   return x_hat_;
 }
@@ -114,7 +114,7 @@ void ExtendedKalmanFilter::integrate(const ConstVectorRef& x, const ConstVectorR
   }
 }
 
-void ExtendedKalmanFilter::do_predict(const ConstVectorRef& u) {
+void ExtendedKalmanFilter::do_predict(const Eigen::VectorXd& u) {
   const bool linearized = options_.prediction == EkfPrediction::Linearized;
   linearize(x_hat_, u, linearized);
   if (linearized) {

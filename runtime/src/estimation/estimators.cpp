@@ -22,7 +22,7 @@ void check_sigma(double sigma, const char* where) {
 
 StateEstimator::StateEstimator(int nx, int ny, int nu) : nx_(nx), ny_(ny), nu_(nu) {}
 
-const Eigen::VectorXd& StateEstimator::correct(const ConstVectorRef& y) {
+const Eigen::VectorXd& StateEstimator::correct(const Eigen::VectorXd& y) {
   detail::require_finite_size("StateEstimator::correct", "y", y, ny_);
   if (corrected_)
     throw std::logic_error(name() + ": correct() called twice; call predict() in between");
@@ -31,7 +31,7 @@ const Eigen::VectorXd& StateEstimator::correct(const ConstVectorRef& y) {
   return x;
 }
 
-void StateEstimator::predict(const ConstVectorRef& u) {
+void StateEstimator::predict(const Eigen::VectorXd& u) {
   detail::require_finite_size("StateEstimator::predict", "u", u, nu_);
   if (!corrected_)
     throw std::logic_error(name() + ": predict() called without a preceding correct()");

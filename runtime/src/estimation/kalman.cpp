@@ -65,8 +65,8 @@ KalmanCorrector::KalmanCorrector(const ConstMatrixRef& D, const ConstMatrixRef& 
   llt_ = Eigen::LLT<Eigen::MatrixXd>(ny);
 }
 
-void KalmanCorrector::correct(const ConstVectorRef& x_bar, const ConstMatrixRef& P_bar,
-                              const ConstVectorRef& y, Eigen::VectorXd& x_hat,
+void KalmanCorrector::correct(const Eigen::VectorXd& x_bar, const Eigen::MatrixXd& P_bar,
+                              const Eigen::VectorXd& y, Eigen::VectorXd& x_hat,
                               Eigen::MatrixXd& P_hat) {
   // e = y − D x̄
   e_ = y;
@@ -125,12 +125,12 @@ void KalmanFilter::reset(const ConstVectorRef& x0, const ConstMatrixRef& P0) {
   restart();
 }
 
-const Eigen::VectorXd& KalmanFilter::do_correct(const ConstVectorRef& y) {
+const Eigen::VectorXd& KalmanFilter::do_correct(const Eigen::VectorXd& y) {
   corrector_.correct(x_bar_, P_bar_, y, x_hat_, P_hat_);
   return x_hat_;
 }
 
-void KalmanFilter::do_predict(const ConstVectorRef& u) {
+void KalmanFilter::do_predict(const Eigen::VectorXd& u) {
   // x̄(k+1) = Φ x̂ + Γ u
   x_bar_.noalias() = Phi_ * x_hat_;
   x_bar_.noalias() += Gamma_ * u;
@@ -190,7 +190,7 @@ void SteadyStateKalmanFilter::reset(const ConstVectorRef& x0) {
   restart();
 }
 
-const Eigen::VectorXd& SteadyStateKalmanFilter::do_correct(const ConstVectorRef& y) {
+const Eigen::VectorXd& SteadyStateKalmanFilter::do_correct(const Eigen::VectorXd& y) {
   // x̂ = x̄ + Lc (y − D x̄)
   e_ = y;
   e_.noalias() -= D_ * x_bar_;
@@ -199,7 +199,7 @@ const Eigen::VectorXd& SteadyStateKalmanFilter::do_correct(const ConstVectorRef&
   return x_hat_;
 }
 
-void SteadyStateKalmanFilter::do_predict(const ConstVectorRef& u) {
+void SteadyStateKalmanFilter::do_predict(const Eigen::VectorXd& u) {
   // x̄(k+1) = Φ x̂ + Γ u
   x_bar_.noalias() = Phi_ * x_hat_;
   x_bar_.noalias() += Gamma_ * u;

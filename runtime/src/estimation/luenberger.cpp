@@ -44,14 +44,14 @@ void LuenbergerEstimator::reset(const ConstVectorRef& x0) {
   restart();
 }
 
-const Eigen::VectorXd& LuenbergerEstimator::do_correct(const ConstVectorRef& y) {
+const Eigen::VectorXd& LuenbergerEstimator::do_correct(const Eigen::VectorXd& y) {
   // e = y(k) − D x̄(k); the control at k uses x̄(k) itself.
   e_ = y;
   e_.noalias() -= D_ * x_bar_;
   return x_bar_;
 }
 
-void LuenbergerEstimator::do_predict(const ConstVectorRef& u) {
+void LuenbergerEstimator::do_predict(const Eigen::VectorXd& u) {
   // x̄(k+1) = Φ x̄(k) + Γ u(k) + Lp e(k)
   tmp_.noalias() = Phi_ * x_bar_;
   tmp_.noalias() += Gamma_ * u;

@@ -113,8 +113,8 @@ class Passthrough final : public StateEstimator {
   const VectorXd& prediction() const override { return x_; }
 
  private:
-  const VectorXd& do_correct(const ConstVectorRef& y) override { return x_ = y; }
-  void do_predict(const ConstVectorRef&) override {}
+  const VectorXd& do_correct(const Eigen::VectorXd& y) override { return x_ = y; }
+  void do_predict(const VectorXd&) override {}
   VectorXd x_ = VectorXd::Zero(4);
 };
 

@@ -1,5 +1,7 @@
 #include "scenario_setup.hpp"
 
+#include "furuta/firmware/conventions.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -34,7 +36,7 @@ Eigen::MatrixXd input_weight(int nu, double r) { return Eigen::MatrixXd::Identit
 
 Eigen::VectorXd linear_region_state(int nq) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * nq);
-  x[2] = nq == 2 ? 0.1 : nq == 3 ? 0.02 : 0.01;
+  x[firmware::kLinkAngle] = nq == 2 ? 0.1 : nq == 3 ? 0.02 : 0.01;
   return x;
 }
 

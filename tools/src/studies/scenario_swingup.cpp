@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "furuta/firmware/conventions.hpp"
 #include "furuta/runtime/control/supervisor.hpp"
 #include "scenario_setup.hpp"
 
@@ -23,11 +24,11 @@ void swing_up_figures(ScenarioRun& run) {
     const LogRow& r = rows[k];
     const bool balancing = r.mode == kModeCatch || r.mode == kModeBalance;
     if (!caught) {
-      closest = std::min(closest, std::fabs(wrap_angle(r.x[2])));
+      closest = std::min(closest, std::fabs(wrap_angle(r.x[firmware::kLinkAngle])));
       if (balancing) {
         caught = true;
         catch_time = r.t;
-      } else if (k > 0 && rows[k - 1].x[3] * r.x[3] < 0) {
+      } else if (k > 0 && rows[k - 1].x[firmware::kLinkRate] * r.x[firmware::kLinkRate] < 0) {
         ++reversals;
       }
     } else if (!balancing && rows[k - 1].mode != r.mode) {
@@ -36,12 +37,13 @@ void swing_up_figures(ScenarioRun& run) {
   }
   // Settled: from this sample on, the pendulum within 0.02 rad of upright (wrapped) and
   // slower than 0.2 rad/s (the arm balances wherever it was caught).
-  auto inside = [](const Eigen::VectorXd& x) { return std::fabs(wrap_angle(x[2])) <= 0.02 && std::fabs(x[3]) <= 0.2; };
+  auto inside = [](const Eigen::VectorXd& x) { return std::fabs(wrap_angle(x[firmware::kLinkAngle])) <= 0.02 &&
+                                                       std::fabs(x[firmware::kLinkRate]) <= 0.2; };
   double settled = NAN;
   if (inside(run.log.final_state()))
     for (size_t k = rows.size(); k-- > 0 && inside(rows[k].x);) settled = rows[k].t;
   run.summary.settling_time = settled;
-  const double final_angle = std::fabs(wrap_angle(run.log.final_state()[2]));
+  const double final_angle = std::fabs(wrap_angle(run.log.final_state()[firmware::kLinkAngle]));
   const bool held = caught && released == 0 && final_angle < 0.05 && run.summary.completed;
   run.figures["catch_time"] = catch_time;
   run.figures["swings"] = reversals;
@@ -61,7 +63,7 @@ ScenarioResult swing_up_scenario(const Setup& s) {
   const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, false), input_weight(s.nu, 1));
   record_gain(r, lqr);
   Eigen::VectorXd hanging = Eigen::VectorXd::Zero(s.nx);
-  hanging[2] = M_PI;
+  hanging[firmware::kLinkAngle] = M_PI;
   const Eigen::VectorXd x0 = s.x0(hanging);
 
   struct Case {

@@ -1,4 +1,5 @@
 // The thesis's studies (ch. 2) as scenarios; see scenarios.hpp.
+#include "furuta/firmware/conventions.hpp"
 #include "furuta/tools/studies/scenarios.hpp"
 
 #include <cmath>
@@ -46,7 +47,7 @@ ScenarioResult free_response(const Setup& s) {
   ScenarioResult r;
   VectorXd x0 = VectorXd::Zero(s.nx);
   if (s.nq == 2)
-    x0[2] = M_PI / 2;
+    x0[firmware::kLinkAngle] = M_PI / 2;
   else
     x0[2 * (s.nq - 1)] = 0.1;
   RunSpec run{"free", &s.model, 0, 0, 0, s.x0(x0), s.duration(20), upright_summary(s), {},

@@ -85,8 +85,8 @@ class ExtendedKalmanFilter final : public StateEstimator {
   Eigen::VectorXd propagate(const ConstVectorRef& x, const ConstVectorRef& u) const;
 
  private:
-  const Eigen::VectorXd& do_correct(const ConstVectorRef& y) override;
-  void do_predict(const ConstVectorRef& u) override;
+  const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) override;
+  void do_predict(const Eigen::VectorXd& u) override;
   // f, F̂, Ĝ, Φ̂, Γ̂ at (x, u) into f_, F_, G_, Phi_, Gamma_, and Γ̂0 f into g0f_ when
   // with_state is set.
   void linearize(const ConstVectorRef& x, const ConstVectorRef& u, bool with_state);

@@ -36,13 +36,15 @@ class StateEstimator {
   virtual std::string name() const = 0;
 
   /// Measurement update with y(k) (ny entries); returns the estimate for control at sample k.
+  /// The per-sample calls take plain vectors (the construction and design functions take
+  /// Eigen::Ref): their small products are faster on plain operands.
   /// @throws std::invalid_argument for a wrong size of y.
   /// @throws std::logic_error when the previous call was correct() too.
-  const Eigen::VectorXd& correct(const ConstVectorRef& y);
+  const Eigen::VectorXd& correct(const Eigen::VectorXd& y);
   /// Time update with the input u(k) held over the sample (nu entries): forms x̄(k+1).
   /// @throws std::invalid_argument for a wrong size of u.
   /// @throws std::logic_error unless the previous call was correct().
-  void predict(const ConstVectorRef& u);
+  void predict(const Eigen::VectorXd& u);
 
   /// The estimate returned by the last correct() (x̂(k), or x̄(k) for the predictive
   /// estimator); before the first correct(), the initial prediction.
@@ -52,8 +54,8 @@ class StateEstimator {
 
  protected:
   StateEstimator(int nx, int ny, int nu);
-  virtual const Eigen::VectorXd& do_correct(const ConstVectorRef& y) = 0;
-  virtual void do_predict(const ConstVectorRef& u) = 0;
+  virtual const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) = 0;
+  virtual void do_predict(const Eigen::VectorXd& u) = 0;
   /// Lets a derived reset() start over with correct().
   void restart() { corrected_ = false; }
 

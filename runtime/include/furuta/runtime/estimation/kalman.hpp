@@ -35,8 +35,10 @@ class KalmanCorrector {
   KalmanCorrector(const ConstMatrixRef& D, const ConstMatrixRef& V);
 
   /// x̂ = x̄ + Lc (y − D x̄), P̂ in Joseph form (sizes as above; unchecked, for the filters).
+  /// Plain vectors and matrices, not Eigen::Ref: the small products of this per-sample path
+  /// are faster on plain operands (docs/benchmarks.md, the estimator step).
   /// @throws std::runtime_error when S = D P̄ Dᵀ + V is not numerically positive definite.
-  void correct(const ConstVectorRef& x_bar, const ConstMatrixRef& P_bar, const ConstVectorRef& y,
+  void correct(const Eigen::VectorXd& x_bar, const Eigen::MatrixXd& P_bar, const Eigen::VectorXd& y,
                Eigen::VectorXd& x_hat, Eigen::MatrixXd& P_hat);
   /// Gain of the last correct().
   const Eigen::MatrixXd& gain() const { return Lc_; }
@@ -88,8 +90,8 @@ class KalmanFilter final : public StateEstimator {
   const Eigen::MatrixXd& process_noise() const { return Qd_; }
 
  private:
-  const Eigen::VectorXd& do_correct(const ConstVectorRef& y) override;
-  void do_predict(const ConstVectorRef& u) override;
+  const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) override;
+  void do_predict(const Eigen::VectorXd& u) override;
 
   Eigen::MatrixXd Phi_, Gamma_, Qd_;
   KalmanCorrector corrector_;
@@ -137,8 +139,8 @@ class SteadyStateKalmanFilter final : public StateEstimator {
   const Eigen::VectorXd& innovation() const { return e_; }
 
  private:
-  const Eigen::VectorXd& do_correct(const ConstVectorRef& y) override;
-  void do_predict(const ConstVectorRef& u) override;
+  const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) override;
+  void do_predict(const Eigen::VectorXd& u) override;
 
   Eigen::MatrixXd Phi_, Gamma_, D_;
   SteadyStateKalman ss_;

@@ -38,8 +38,8 @@ class LuenbergerEstimator final : public StateEstimator {
   const Eigen::MatrixXd& gain() const { return Lp_; }
 
  private:
-  const Eigen::VectorXd& do_correct(const ConstVectorRef& y) override;
-  void do_predict(const ConstVectorRef& u) override;
+  const Eigen::VectorXd& do_correct(const Eigen::VectorXd& y) override;
+  void do_predict(const Eigen::VectorXd& u) override;
 
   Eigen::MatrixXd Phi_, Gamma_, D_, Lp_;
   Eigen::VectorXd x_bar_, e_, tmp_;
