@@ -132,7 +132,16 @@ class Parser {
     if (width == 0) return base;
     const std::size_t at = pos_;
     pos_ += width;
+    skip_space();
+    const std::size_t exponent_at = pos_;
     GiNaC::ex exponent = unary();  // right-associative, allows 2^-1
+    // Generated code raises to constant powers only (pow(x, c)): an exponent must not
+    // depend on a parameter.
+    if (!GiNaC::is_a<GiNaC::numeric>(exponent.evalf())) {
+      const std::string text = s_.substr(exponent_at, pos_ - exponent_at);
+      fail_at(exponent_at, "an exponent that is a number (a parameter may be raised to a power, "
+              "not be one)", "'" + text + "'");
+    }
     if (GiNaC::is_a<GiNaC::numeric>(exponent) &&
         GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent)) > kMaxPower) {
       fail_at(at, "an exponent of at most " + std::to_string(kMaxPower) + " in magnitude",

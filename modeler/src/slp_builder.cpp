@@ -79,9 +79,11 @@ int SlpBuilder::horner(std::vector<HTerm> terms) {
   if (best < 0) {
     int sum = slp_.constant(0);
     for (const HTerm& t : terms) {
-      const SlpNode& c = slp_.node(t.coef);
+      // A copy: monomial() and constant() add nodes, which may move the node storage.
+      const SlpNode c = slp_.node(t.coef);
       if (c.op == Op::kConst && c.value < 0) {
-        sum = slp_.sub(sum, slp_.mul(slp_.constant(-c.value), monomial(t.factors)));
+        const int m = monomial(t.factors);
+        sum = slp_.sub(sum, slp_.mul(slp_.constant(-c.value), m));
       } else {
         sum = slp_.add(sum, slp_.mul(t.coef, monomial(t.factors)));
       }

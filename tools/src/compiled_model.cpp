@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "furuta/modeler/emit_cpp.hpp"
+#include "run_process.hpp"
 
 #ifndef FURUTA_CXX_COMPILER
 #define FURUTA_CXX_COMPILER "c++"
@@ -69,7 +70,9 @@ std::string default_compiler() {
 CompiledModel::CompiledModel(const ModelSpec& spec, const ModelSpec& frictionless,
                              const std::string& compiler, const std::string& dir) {
   const std::string a = "verify_model", b = "verify_frictionless";
-  std::string sources;
+  const std::string lib = dir + "/libverify.so", log = dir + "/compiler.log";
+  std::vector<std::string> argv = {compiler, "-std=c++17", "-O1", "-fPIC", "-shared", "-Wall",
+                                   "-Wextra", "-Wpedantic", "-o", lib};
   for (const auto& [ns, s] : {std::make_pair(a, &spec), std::make_pair(b, &frictionless)}) {
     EmitOptions o;
     o.basename = ns;
@@ -77,16 +80,16 @@ CompiledModel::CompiledModel(const ModelSpec& spec, const ModelSpec& frictionles
     write_file(dir + "/" + files.header_name, files.header);
     write_file(dir + "/" + files.source_name, files.source);
     write_file(dir + "/" + ns + "_shim.cpp", shim(ns));
-    sources += " '" + dir + "/" + files.source_name + "' '" + dir + "/" + ns + "_shim.cpp'";
+    argv.push_back(dir + "/" + files.source_name);
+    argv.push_back(dir + "/" + ns + "_shim.cpp");
   }
-  const std::string lib = dir + "/libverify.so", log = dir + "/compiler.log";
-  command_ = "'" + compiler + "' -std=c++17 -O1 -fPIC -shared -Wall -Wextra -Wpedantic -o '" +
-             lib + "'" + sources;
-  const int status = std::system((command_ + " > '" + log + "' 2>&1").c_str());
+  // Run without a shell: no character of the compiler's name or of `dir` is interpreted.
+  command_ = shell_command(argv);
+  const int status = run_process(argv, log);
   diagnostics_ = read_file(log);
   if (status != 0)
-    throw std::runtime_error("compiling the generated code failed:\n" + command_ + "\n" +
-                             diagnostics_);
+    throw std::runtime_error("compiling the generated code failed (exit status " +
+                             std::to_string(status) + "):\n" + command_ + "\n" + diagnostics_);
   handle_ = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle_) throw std::runtime_error(std::string("cannot load the compiled model: ") + dlerror());
   model_ = load(handle_, a);

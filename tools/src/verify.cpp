@@ -290,7 +290,11 @@ VerifyReport verify_model(const ModelSpec& spec, const VerifyOptions& options) {
   } else {
     c.push_back(skipped("df/dx, df/du = central differences", no_code));
     c.push_back(skipped("energy conserved without friction and torque (CVODE, 10 s)", no_code));
-    c.push_back(skipped("generated code compiles without warnings", no_code));
+    // A compile check that was asked for and could not run is a failure, not a skip.
+    c.push_back(options.compile
+                    ? VerifyCheck{"generated code compiles without warnings (-Wall -Wextra -Wpedantic)",
+                                  1.0, 0, false, false, "it did not compile: " + compile_note}
+                    : skipped("generated code compiles without warnings", no_code));
   }
   compiled.reset();
   if (temporary && !dir.empty()) {

@@ -110,6 +110,19 @@ TEST_F(ExpressionParserTest, SyntaxErrorsPointAtTheProblem) {
   EXPECT_EQ(error_of("a0 $ 2").offset, 3u);
 }
 
+// Generated code has constant powers only: a parameter in an exponent is an error at the
+// exponent (it used to pass the parser and crash code generation).
+TEST_F(ExpressionParserTest, ParameterInAnExponentIsAnError) {
+  const ExprError e = error_of("2^a0");
+  EXPECT_EQ(e.offset, 2u);
+  EXPECT_EQ(e.found, "'a0'");
+  EXPECT_NE(e.expected.find("number"), std::string::npos);
+  EXPECT_EQ(error_of("a0 ^ (m1 + 1)").offset, 5u);  // at the exponent, past the spaces
+  EXPECT_EQ(error_of("a0**m1").offset, 4u);
+  EXPECT_TRUE(same(parse("a0^(1/2)"), GiNaC::sqrt(a0)));  // constant powers still work
+  EXPECT_TRUE(same(parse("m1^2^2"), GiNaC::pow(m1, 4)));
+}
+
 TEST_F(ExpressionParserTest, UndefinedOperations) {
   const ExprError div = error_of("1/(2 - 2)");
   EXPECT_EQ(div.offset, 1u);
