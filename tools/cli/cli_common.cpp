@@ -1,6 +1,8 @@
 #include "cli_common.hpp"
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -29,19 +31,40 @@ ModelSpec load(const SpecOptions& options) {
   return load_spec(options.path, overrides);
 }
 
+double parse_number(const std::string& text, const std::string& option) {
+  // Decimal only: strtod would also take hexadecimal, "nan" and "inf".
+  const bool decimal = !text.empty() && text.find_first_not_of("0123456789.eE+-") == std::string::npos;
+  errno = 0;
+  char* end = nullptr;
+  const double v = decimal ? std::strtod(text.c_str(), &end) : 0.0;
+  if (!decimal || end != text.c_str() + text.size())
+    throw UsageError(option + ": expected a number, found '" + text + "'");
+  if (!std::isfinite(v) || (errno == ERANGE && std::fabs(v) > 1.0))
+    throw UsageError(option + ": expected a finite number, found '" + text + "' (out of range)");
+  return v;
+}
+
+CLI::Validator finite_number(double lo, double hi, bool lo_open, const std::string& what) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          v = parse_number(text, "value");
+        } catch (const UsageError&) {
+          return "expected " + what + ", found '" + text + "'";
+        }
+        if (v > hi || v < lo || (lo_open && v == lo))
+          return "expected " + what + ", found " + text;
+        return "";
+      },
+      what);
+}
+
 std::vector<double> parse_list(const std::string& text, const std::string& option, int expected) {
   std::vector<double> values;
   std::stringstream ss(text);
   std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      size_t used = 0;
-      values.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw UsageError(option + ": expected a number, found '" + item + "'");
-    }
-  }
+  while (std::getline(ss, item, ',')) values.push_back(parse_number(item, option));
   if (expected >= 0 && static_cast<int>(values.size()) != expected)
     throw UsageError(option + ": expected " + std::to_string(expected) + " comma-separated values, found " +
                      std::to_string(values.size()));

@@ -31,6 +31,14 @@ struct SpecOptions {
   std::vector<std::string> overrides;  ///< NAME=VALUE
 };
 
+/// A decimal number (no hex, no nan/inf), finite as a double; UsageError naming `option`
+/// otherwise (e.g. "--dt: expected a finite decimal number, found 'nan'").
+double parse_number(const std::string& text, const std::string& option);
+
+/// A validator for a numeric option: a finite decimal number in [lo, hi] (in (lo, hi] when
+/// `lo_open`), described as `what` in the message ("a sample period in (0, 10] s").
+CLI::Validator finite_number(double lo, double hi, bool lo_open, const std::string& what);
+
 /// Adds the SPEC positional and --set NAME=VALUE (repeatable) to a subcommand.
 void add_spec_options(CLI::App& cmd, SpecOptions& options);
 

@@ -34,7 +34,7 @@ void add_operating_point_options(CLI::App& cmd, std::string& at, double& dt) {
                  "Operating point: upright (all links up), downward (all hanging), or joint "
                  "angles in rad, e.g. 0,0,3.14159 (default upright)");
   cmd.add_option("--dt", dt, "Sample period of the zero-order hold, s (default 0.01)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(0, 10, true, "a sample period in (0, 10] s"));
 }
 
 }  // namespace furuta::cli

@@ -1,5 +1,8 @@
 // furuta lqr SPEC --dt T --q-diag w1,…,w2n --r R [--at …] [--continuous] [--json]
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "cli_json.hpp"
 #include "cli_model.hpp"
@@ -28,6 +31,22 @@ int run(const Options& o) {
   const Linearization lin = linearize(model, x, Eigen::VectorXd::Zero(nu));
   const std::vector<double> q = parse_list(o.q_diag, "--q-diag", nx);
   const std::vector<double> r = parse_list(o.r, "--r", nu);
+  // Weights the Riccati solvers can use: Q ≥ 0; R > 0, within 12 decades of the largest weight
+  // (a smaller R makes the problem numerically singular).
+  const auto g = [](double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  };
+  double largest = 0;
+  for (double w : q) largest = std::max(largest, std::fabs(w));
+  for (double w : r) largest = std::max(largest, std::fabs(w));
+  for (double w : q)
+    if (w < 0) throw UsageError("--q-diag: expected weights >= 0, found " + g(w));
+  for (double w : r)
+    if (!(w >= 1e-12 * largest) || w <= 0)
+      throw UsageError("--r: expected input weights (the diagonal of R) > 0 and at least 1e-12 times the largest weight (" +
+                       g(largest) + "), found " + g(w));
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(nx, nx), R = Eigen::MatrixXd::Zero(nu, nu);
   for (int i = 0; i < nx; ++i) Q(i, i) = q[i];
   for (int i = 0; i < nu; ++i) R(i, i) = r[i];

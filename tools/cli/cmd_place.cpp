@@ -32,8 +32,8 @@ std::vector<std::complex<double>> parse_poles(const std::string& text) {
     if (!std::regex_match(item, m, re))
       throw UsageError("--poles: expected a number or a complex number like 0.9+0.1j, found '" + item + "'");
     double im = 0;
-    if (m[2].matched) im = (m[2] == "-" ? -1 : 1) * std::stod(m[3]);
-    poles.emplace_back(std::stod(m[1]), im);
+    if (m[2].matched) im = (m[2] == "-" ? -1 : 1) * parse_number(m[3], "--poles");
+    poles.emplace_back(parse_number(m[1], "--poles"), im);
   }
   return poles;
 }

@@ -156,15 +156,17 @@ void add_simulate_command(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--scenario", o->scenario, "Scenario name (see --list)");
   cmd->add_flag("--list", o->list, "List the scenarios and exit");
-  cmd->add_option("--duration", o->duration, "Simulated time, s (default: the scenario's)");
-  cmd->add_option("--dt", o->dt, "Sample period, s (default 0.01)")->check(CLI::PositiveNumber);
+  cmd->add_option("--duration", o->duration, "Simulated time, s (default: the scenario's)")
+      ->check(finite_number(0, 1e5, true, "a duration in (0, 1e5] s"));
+  cmd->add_option("--dt", o->dt, "Sample period, s (default 0.01)")
+      ->check(finite_number(0, 10, true, "a sample period in (0, 10] s"));
   cmd->add_option("--seed", o->seed, "Random seed (default 1)");
   cmd->add_option("--sensor-noise", o->sensor_noise, "Sensor noise sigma_v, rad (replaces the scenario's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0, 10, false, "a standard deviation in [0, 10] rad"));
   cmd->add_option("--actuator-noise", o->actuator_noise, "Actuator disturbance sigma_w, N m")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0, 1e3, false, "a standard deviation in [0, 1000] N m"));
   cmd->add_option("--counts-per-rev", o->counts, "Encoder counts per revolution (0 = ideal)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0L, 1L << 30));
   cmd->add_option("--x0", o->x0, "Initial state x = [theta1, theta1_dot, theta2, ...]");
   cmd->add_option("--integrator", o->integrator,
                   "Plant integrator: cvode (SUNDIALS CVODE, BDF, default) or erk (ARKODE explicit "

@@ -1,6 +1,8 @@
 // furuta: from a DH spec file to symbolic dynamics, generated C++, and control studies.
 #include <CLI/CLI.hpp>
 
+#include <iostream>
+
 #include "cli_common.hpp"
 
 #ifndef FURUTA_VERSION
@@ -24,6 +26,18 @@ int main(int argc, char** argv) {
   furuta::cli::add_lqr_command(app);
   furuta::cli::add_place_command(app);
   furuta::cli::add_simulate_command(app);
+  // A first word that is not an option must name a command ("furuta sweep --help" would
+  // otherwise print the general help and succeed).
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+      known = known || sub->get_name() == argv[1];
+    if (!known) {
+      std::cerr << "furuta: error: unknown command '" << argv[1]
+                << "' (furuta --help lists the commands)\n";
+      return furuta::cli::kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

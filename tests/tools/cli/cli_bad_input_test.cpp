@@ -119,5 +119,32 @@ TEST(BadInput, MissingFileAndBadValues) {
   EXPECT_EQ(furuta("no-such-command").exit_code, 2);
 }
 
+// Values that are not finite, out of range or not decimal are bad input (exit 2, the option
+// named), never a run with them (exit 0) or an internal error (exit 1).
+TEST(BadInput, NonFiniteAndOutOfRangeValues) {
+  const std::string single = "'" + example("furuta_single") + "'";
+  const std::pair<std::string, std::string> cases[] = {
+      {"sweep --help", "unknown command 'sweep'"},
+      {"eval " + single + " --q nan,0", "--q"},
+      {"eval " + single + " --q 0,0 --tau inf", "--tau"},
+      {"eval " + single + " --q 0x10,0", "--q"},
+      {"linearize " + single + " --dt nan", "--dt"},
+      {"lqr " + single + " --q-diag 1,0,1,0 --dt 1e308", "--dt"},
+      {"lqr " + single + " --q-diag 1,0,1,0 --r 1e-300", "--r"},
+      {"lqr " + single + " --q-diag 1,-1,1,0", "--q-diag"},
+      {"place " + single + " --poles 1e400,0.9,0.9,0.9", "--poles"},
+      {"simulate " + single + " --scenario free --duration -1", "--duration"},
+      {"simulate " + single + " --scenario free --duration 0", "--duration"},
+      {"simulate " + single + " --scenario free --duration nan", "--duration"},
+      {"simulate " + single + " --scenario free --sensor-noise nan", "--sensor-noise"},
+      {"simulate " + single + " --scenario free --counts-per-rev 1e10", "--counts-per-rev"},
+  };
+  for (const auto& [args, named] : cases) {
+    const CliRun r = furuta(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << args << "\n" << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace furuta::test
