@@ -96,21 +96,36 @@ void write_files_atomically(const std::string& dir,
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create directory " + dir + ": " + ec.message());
+  if (ec) throw UsageError("cannot create directory " + dir + ": " + ec.message());
+  // Every target must be a file (or absent) before anything is replaced, so that the set is
+  // written whole or not at all.
+  for (const auto& [name, content] : files) {
+    const fs::path target = fs::path(dir) / name;
+    if (fs::exists(target, ec) && !fs::is_regular_file(target, ec))
+      throw UsageError("cannot write " + target.string() + ": it exists and is not a file");
+  }
   std::vector<std::pair<fs::path, fs::path>> staged;
   auto discard = [&] {
-    for (const auto& [tmp, target] : staged) fs::remove(tmp, ec);
+    std::error_code ignored;
+    for (const auto& [tmp, target] : staged) fs::remove(tmp, ignored);
   };
   for (const auto& [name, content] : files) {
     const fs::path target = fs::path(dir) / name;
     const fs::path tmp = fs::path(dir) / ("." + name + ".tmp" + std::to_string(::getpid()));
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary);
-    out << content;
-    out.close();
+    const int open_error = errno;  // read before anything else can change it
+    if (out.is_open()) {
+      out << content;
+      out.close();
+    }
     if (!out) {
+      const int error = open_error != 0 ? open_error : errno;
       discard();
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw UsageError("cannot write " + tmp.string() + ": " +
+                               (error != 0 ? std::strerror(error) : "write failed"));
     }
     staged.emplace_back(tmp, target);
   }
@@ -127,8 +142,9 @@ void write_files_atomically(const std::string& dir,
     }
     fs::rename(tmp, target, ec);
     if (ec) {
+      const std::string why = ec.message();  // before discard() can touch any error state
       discard();
-      throw std::runtime_error("cannot rename into " + target.string() + ": " + ec.message());
+      throw UsageError("cannot rename into " + target.string() + ": " + why);
     }
   }
 }

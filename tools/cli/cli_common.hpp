@@ -54,8 +54,10 @@ int& exit_code();
 /// Runs a command body, mapping exceptions to messages on stderr and exit codes.
 int run_guarded(const std::function<int()>& body);
 
-/// Writes all files or none: each goes to a temporary file beside its target first, and
-/// only when every one is written are they renamed into place. Creates `dir` if needed.
+/// Writes all files or none: every target must be a file or absent; each goes to a temporary
+/// file beside its target first, and only when every one is written are they renamed into
+/// place. Creates `dir` if needed. An output that cannot be written is a UsageError (exit 2)
+/// with the operating system's reason, read when the error happened.
 void write_files_atomically(const std::string& dir,
                             const std::vector<std::pair<std::string, std::string>>& files);
 

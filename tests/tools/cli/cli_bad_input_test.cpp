@@ -119,6 +119,22 @@ TEST(BadInput, MissingFileAndBadValues) {
   EXPECT_EQ(furuta("no-such-command").exit_code, 2);
 }
 
+// An output that cannot be written leaves every output as it was: here the .cpp is a
+// directory, so the .hpp must not be replaced either; the message gives the reason.
+TEST(BadInput, OutputsAreWrittenAsASet) {
+  const auto dir = fresh_dir("output_set");
+  std::ofstream(dir / "furuta_single.hpp") << "// earlier header\n";
+  std::filesystem::create_directories(dir / "furuta_single.cpp");
+  const auto before = snapshot(dir);
+  const CliRun r = furuta("generate '" + example("furuta_single") + "' -o '" + dir.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("furuta_single.cpp: it exists and is not a file"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("Success"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(dir), before) << "an output changed";
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "furuta_single.cpp"));
+  std::filesystem::remove_all(dir);
+}
+
 // Values that are not finite, out of range or not decimal are bad input (exit 2, the option
 // named), never a run with them (exit 0) or an internal error (exit 1).
 TEST(BadInput, NonFiniteAndOutOfRangeValues) {
