@@ -1,10 +1,12 @@
 #include "furuta/modeler/emit_cpp.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "sha256.hpp"
 #include "furuta/modeler/template_engine.hpp"
@@ -238,6 +240,10 @@ std::string guard_for(const std::string& base) {
 }  // namespace
 
 std::string cpp_literal(double v, bool single_precision) {
+  // A literal that would not compile (inf, nan) is an error of the caller, never output.
+  if (!std::isfinite(single_precision ? static_cast<double>(static_cast<float>(v)) : v))
+    throw std::invalid_argument("cpp_literal: " + std::to_string(v) + " has no finite " +
+                                (single_precision ? "float" : "double") + " literal");
   char buf[64];
   auto res = single_precision ? std::to_chars(buf, buf + sizeof buf, static_cast<float>(v))
                               : std::to_chars(buf, buf + sizeof buf, v);
@@ -345,7 +351,29 @@ GeneratedFiles emit_cpp(const SymbolicModel& M, const Program& P, const EmitOpti
   return out;
 }
 
+namespace {
+
+// Single-precision code holds every parameter as a float: a value beyond the float range would
+// print as an uncompilable literal (inff), a non-zero one below it would silently become 0.
+void check_float_range(const ModelSpec& spec) {
+  const GiNaC::exmap values = spec.parameter_values();
+  for (const Parameter& p : spec.parameters) {
+    const double v = evaluate_with(p.value, values);
+    const float f = static_cast<float>(v);
+    if (std::isfinite(f) && (v == 0 || f != 0)) continue;
+    std::ostringstream found;
+    found << "'" << (p.value.text.empty() ? p.name : p.value.text) << "' = " << v;
+    throw SpecError(p.value.where, p.value.key,
+                    "a value a float can hold (0, or 1.4e-45 to 3.4e38 in magnitude) for "
+                    "single-precision code",
+                    found.str());
+  }
+}
+
+}  // namespace
+
 GeneratedFiles generate_cpp(const ModelSpec& spec, const EmitOptions& options) {
+  if (options.codegen.single_precision) check_float_range(spec);
   const SymbolicModel model = derive(spec);
   const Program program = build_program(model, options.codegen);
   return emit_cpp(model, program, options);

@@ -139,6 +139,8 @@ TEST(BadInput, OutputsAreWrittenAsASet) {
 // named), never a run with them (exit 0) or an internal error (exit 1).
 TEST(BadInput, NonFiniteAndOutOfRangeValues) {
   const std::string single = "'" + example("furuta_single") + "'";
+  const auto dir = fresh_dir("non_finite");
+  const std::string out = "'" + (dir / "out").string() + "'";
   const std::pair<std::string, std::string> cases[] = {
       {"sweep --help", "unknown command 'sweep'"},
       {"eval " + single + " --q nan,0", "--q"},
@@ -154,12 +156,18 @@ TEST(BadInput, NonFiniteAndOutOfRangeValues) {
       {"simulate " + single + " --scenario free --duration nan", "--duration"},
       {"simulate " + single + " --scenario free --sensor-noise nan", "--sensor-noise"},
       {"simulate " + single + " --scenario free --counts-per-rev 1e10", "--counts-per-rev"},
+      // Single-precision code cannot hold these: an uncompilable inff, or a silent 0.
+      {"generate " + single + " --float --set m2=1e39 -o " + out, "parameters.m2"},
+      {"generate " + single + " --float --set b2=1e-300 -o " + out, "parameters.b2"},
+      {"generate " + single + " --controller --set tau_max=1e39 -o " + out, "parameters.tau_max"},
   };
   for (const auto& [args, named] : cases) {
     const CliRun r = furuta(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out << r.err;
     EXPECT_NE(r.err.find(named), std::string::npos) << args << "\n" << r.err;
   }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "nothing is written";
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
