@@ -2,6 +2,8 @@
 // parameters.
 #include "spec_builder.hpp"
 
+#include "furuta/modeler/cpp_names.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -37,6 +39,10 @@ void SpecBuilder::read_parameters(const YamlMap& root) {
       ctx.fail(e.key_at, key,
                "a parameter name that is not reserved (pi, sin, cos, tan, sqrt, exp, log, deg, rad)",
                "'" + e.name + "'");
+    }
+    if (const std::string why = cpp_name_problem(e.name); !why.empty()) {
+      ctx.fail(e.key_at, key, "a parameter name that can be a C++ field of generated code",
+               "'" + e.name + "', " + why);
     }
     Parameter p;
     p.name = e.name;

@@ -3,6 +3,8 @@
 // spec_validate.cpp (order: parameters, overrides, rows, sensors, actuator, checks).
 #include "spec_builder.hpp"
 
+#include "furuta/modeler/cpp_names.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 namespace furuta {
@@ -43,6 +45,10 @@ ModelSpec SpecBuilder::build(const std::vector<Override>& overrides) {
   const YamlEntry& name = root.require("name", "the model's name, an identifier");
   if (!name.value.IsScalar() || !is_identifier(name.value.Scalar())) {
     ctx.fail(name.value_at, "name", "an identifier ([A-Za-z_][A-Za-z0-9_]*)", describe(name.value));
+  }
+  if (const std::string why = cpp_name_problem(name.value.Scalar()); !why.empty()) {
+    ctx.fail(name.value_at, "name", "a model name that can be the namespace of generated code",
+             "'" + name.value.Scalar() + "', " + why);
   }
   spec.name = name.value.Scalar();
   spec.description = root.text("description");

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "furuta/modeler/cpp_names.hpp"
 #include "furuta/tools/controller_export.hpp"
 #include "furuta/modeler/emit_cpp.hpp"
 
@@ -22,6 +23,10 @@ struct GenerateOptions {
 };
 
 int run_generate(const GenerateOptions& o) {
+  if (!o.name.empty())
+    if (const std::string why = cpp_name_problem(o.name); !why.empty())
+      throw UsageError("--name: expected a name that can be the namespace of generated code, found '" +
+                       o.name + "', " + why);
   const ModelSpec spec = load(o.spec);
   EmitOptions emit;
   emit.basename = o.name;

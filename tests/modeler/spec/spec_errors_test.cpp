@@ -194,6 +194,22 @@ TEST(SpecErrors, UnparsableExpressions) {
                     "the end of the expression", "')'");
 }
 
+// Names that become C++ in generated code: the model's namespace and the parameters' fields.
+TEST(SpecErrors, NamesThatCannotBeCppInGeneratedCode) {
+  EXPECT_SPEC_ERROR(error_of(spec({{1, "name: int"}})), 1, 7, "name",
+                    "namespace of generated code", "'int', a C++ keyword");
+  EXPECT_SPEC_ERROR(error_of(spec({{1, "name: Scalar"}})), 1, 7, "name",
+                    "namespace of generated code", "a name the generated code declares");
+  EXPECT_SPEC_ERROR(error_of(spec({{8, "  double: 0.6"}, {21, "    a: double"}})), 8, 3,
+                    "parameters.double", "C++ field", "'double', a C++ keyword");
+  EXPECT_SPEC_ERROR(error_of(spec({{8, "  M_PI: 0.6"}, {21, "    a: M_PI"}})), 8, 3,
+                    "parameters.M_PI", "C++ field", "a macro of <cmath>");
+  EXPECT_SPEC_ERROR(error_of(spec({{8, "  Scalar: 0.6"}, {21, "    a: Scalar"}})), 8, 3,
+                    "parameters.Scalar", "C++ field", "a name the generated code declares");
+  EXPECT_SPEC_ERROR(error_of(spec({{8, "  a__1: 0.6"}, {21, "    a: a__1"}})), 8, 3,
+                    "parameters.a__1", "C++ field", "reserved for the C++ implementation");
+}
+
 TEST(SpecErrors, UnknownSymbol) {
   const SpecError e = error_of(spec({{21, "    a: m3 * 2"}}));
   EXPECT_SPEC_ERROR(e, 21, 8, "dh[2].a", "a parameter (g, m1, m2, a0, a1, I2)",
