@@ -135,7 +135,9 @@ void SpecBuilder::check_inertia(const Body& body, const GiNaC::exmap& values) co
   if (moments(0) + moments(1) < moments(2) - tolerance) {
     ctx.fail(at, key,
              "principal moments that obey the triangle inequality (I_a + I_b >= I_c)",
-             number(moments(0)) + " + " + number(moments(1)) + " < " + number(moments(2)));
+             number(moments(0)) + " + " + number(moments(1)) + " < " + number(moments(2)) +
+                 ", short by " + number(moments(2) - moments(0) - moments(1)) +
+                 " (tolerance " + number(tolerance) + ")");
   }
 }
 

@@ -259,6 +259,9 @@ TEST(SpecErrors, InertiaNotPositiveSemiDefinite) {
 TEST(SpecErrors, InertiaTriangleInequality) {
   EXPECT_SPEC_ERROR(error_of(spec({{26, "      inertia: {xx: 0.001, yy: 0.001, zz: 0.003}"}})), 26,
                     16, "dh[2].link.inertia", "triangle inequality", "0.001 + 0.001 < 0.003");
+  // The shortfall is stated, however small next to the moments.
+  EXPECT_SPEC_ERROR(error_of(spec({{26, "      inertia: {xx: 1.0199e-05, yy: 0.0038499, zz: 0.0038601}"}})),
+                    26, 16, "dh[2].link.inertia", "triangle inequality", "short by 1e-09");
   // A slender bar, diag(0, I, I), is on the boundary and accepted.
   EXPECT_NO_THROW(parse_spec(spec({{26, "      inertia: {xx: 0, yy: I2, zz: I2}"}}), "t.yaml"));
 }
