@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -144,12 +145,21 @@ Override parse_override(const std::string& text) {
 }
 
 ModelSpec load_spec(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error("cannot read spec file '" + path + "': it is a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read spec file '" + path + "': " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read at most one byte past the limit (a device such as /dev/zero never ends).
+  std::string text(kMaxSpecBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw std::runtime_error("cannot read spec file '" + path + "'");
-  return parse_spec(text.str(), path, overrides);
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxSpecBytes)
+    throw std::runtime_error("cannot read spec file '" + path + "': larger than " +
+                             std::to_string(kMaxSpecBytes) + " bytes, the most a spec may have");
+  return parse_spec(text, path, overrides);
 }
 
 }  // namespace furuta

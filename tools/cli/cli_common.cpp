@@ -23,12 +23,15 @@ void add_spec_options(CLI::App& cmd, SpecOptions& options) {
 }
 
 ModelSpec load(const SpecOptions& options) {
-  std::ifstream probe(options.path);
-  if (!probe)
-    throw UsageError("cannot read spec file '" + options.path + "': " + std::strerror(errno));
   std::vector<Override> overrides;
   for (const std::string& o : options.overrides) overrides.push_back(parse_override(o));
-  return load_spec(options.path, overrides);
+  try {
+    return load_spec(options.path, overrides);
+  } catch (const SpecError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // the file cannot be read: bad input
+    throw UsageError(e.what());
+  }
 }
 
 double parse_number(const std::string& text, const std::string& option) {

@@ -161,6 +161,8 @@ TEST(BadInput, NonFiniteAndOutOfRangeValues) {
       {"generate " + single + " --float --set b2=1e-300 -o " + out, "parameters.b2"},
       {"generate " + single + " --controller --set tau_max=1e39 -o " + out, "parameters.tau_max"},
       {"generate " + single + " --name int -o " + out, "--name"},
+      {"inspect /dev/zero", "larger than 1048576 bytes"},
+      {"inspect '" + dir.string() + "'", "it is a directory"},
       {"generate " + single + " --name 'bad name' -o " + out, "--name"},
   };
   for (const auto& [args, named] : cases) {

@@ -169,8 +169,12 @@ struct Override {
 /// Parses "NAME=VALUE"; throws SpecError (file "--set") when malformed.
 Override parse_override(const std::string& text);
 
+/// The largest spec file load_spec reads, bytes (the shipped examples are under 4 KiB).
+inline constexpr std::size_t kMaxSpecBytes = 1 << 20;
+
 /// Reads and validates a spec file. Throws SpecError on any problem (file, line, column,
-/// key, expected vs found), std::runtime_error if the file cannot be read.
+/// key, expected vs found), std::runtime_error if the file cannot be read, is a directory or
+/// is larger than kMaxSpecBytes (read no further than that: a device never ends).
 ModelSpec load_spec(const std::string& path, const std::vector<Override>& overrides = {});
 
 /// Same, from text; `filename` is used in messages.
