@@ -9,7 +9,9 @@
 // Each sample, step(c, counts, dt, stop): counts → angles (dead band |counts| < {{DEAD_BAND}}),
 // EKF correction, the supervisor's command (swing-up, catch, balance; saturated at ±U_max),
 // EKF prediction with it; see furuta/firmware/controller.hpp.
-// Safety: the operator stop latches the motor off (until reset()); a non-finite or too fast
+// Safety: the operator stop latches the motor off on the sample it is seen, whatever else that
+// sample brings (until reset()); the counts are read as a wrapping 32-bit counter (modular
+// differences, accumulated in 64 bits), so any int32 reading is safe; a non-finite or too fast
 // estimate, or an impossible jump of the counts, commands zero for the sample, restarts the
 // filter from the readings and is reported in `faults`. A bad sample never produces a
 // command outside ±U_max.
@@ -33,7 +35,7 @@ inline constexpr int kNumStates = {{NX}};
 inline constexpr int kNumInputs = 1;
 inline constexpr int kNumSensors = {{NY}};
 inline constexpr Scalar kSamplePeriod = {{DT}};   ///< nominal T, s
-inline constexpr long kCountsPerRev[kNumSensors] = { {{COUNTS}} };
+inline constexpr std::int32_t kCountsPerRev[kNumSensors] = { {{COUNTS}} };  ///< N_j in [1, 2^30]
 inline constexpr Scalar kTorqueLimit = {{UMAX}};  ///< N·m
 
 using Mode = furuta::firmware::Mode;
@@ -55,7 +57,7 @@ struct Controller : furuta::firmware::ControllerState<Scalar, kNumStates, kNumSe
 struct Constants {
   static constexpr int kNumSensors = {{NY}};
   static constexpr Scalar kSamplePeriod = {{DT}};
-  static constexpr long kCountsPerRev[kNumSensors] = { {{COUNTS}} };
+  static constexpr std::int32_t kCountsPerRev[kNumSensors] = { {{COUNTS}} };
   static constexpr Scalar kTorqueLimit = {{UMAX}};
   static constexpr Scalar kK[kNumStates] = { {{K}} };                  ///< LQR gain, u = −K (x − x_ref)
   static constexpr int kMeasuredJoint[kNumSensors] = { {{MEASURED}} };  ///< joint read by each encoder

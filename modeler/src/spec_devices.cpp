@@ -10,7 +10,9 @@ const std::vector<std::string> kSensorKeys = {"joint", "counts_per_rev"};
 const std::vector<std::string> kActuatorKeys = {"joint", "torque_limit", "motor"};
 const std::vector<std::string> kMotorKeys = {"kt", "resistance", "kv", "supply_voltage",
                                              "no_load_current"};
-constexpr long kMaxCounts = 1000000000000L;  // 1e12 counts per revolution
+// Counts per revolution: an encoder is read as a 32-bit counter, whose differences and quarter
+// turn (the exported controller's jump guard) must stay well inside int32.
+constexpr long kMaxCounts = 1L << 30;
 
 }  // namespace
 
@@ -61,14 +63,16 @@ void SpecBuilder::read_sensors(const YamlMap& root) {
     if (const YamlEntry* counts = map.find("counts_per_rev")) {
       const std::string text = counts->value.IsScalar() ? counts->value.Scalar() : "";
       std::size_t start = !text.empty() && text[0] == '+' ? 1 : 0;
-      bool integer = text.size() > start && text.size() - start <= 13;
+      bool integer = text.size() > start && text.size() - start <= 11;
       for (std::size_t k = start; integer && k < text.size(); ++k)
         integer = std::isdigit(static_cast<unsigned char>(text[k])) != 0;
-      if (integer) s.counts_per_rev = std::stol(text.substr(start));
-      if (!integer || s.counts_per_rev > kMaxCounts) {
+      const long long value = integer ? std::stoll(text.substr(start)) : 0;  // ≤ 11 digits: fits
+      if (integer && value >= 1 && value <= kMaxCounts) s.counts_per_rev = static_cast<long>(value);
+      if (!integer || value < 1 || value > kMaxCounts) {
         const bool negative = !text.empty() && text[0] == '-';
         ctx.fail(counts->value_at, map.path("counts_per_rev"),
-                 "a non-negative integer number of counts per revolution (0 = ideal sensor)",
+                 "a non-negative integer number of counts per revolution in [1, 2^30] (leave "
+                 "counts_per_rev out for an ideal sensor)",
                  describe(counts->value) + (negative ? ", a negative number" : ""));
       }
     }

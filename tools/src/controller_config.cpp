@@ -93,7 +93,13 @@ class Reader {
         if (s != "swing_up" && s != "off") ctx_.fail(w->value_at, m.path("on_leaving_window"), "swing_up or off", detail::describe(w->value));
         c.off_on_leaving_window = s == "off";
       }
-      c.dead_band_counts = static_cast<int>(non_negative(m, "dead_band_counts", c.dead_band_counts));
+      // Counts are 32-bit (firmware/safety.hpp): a band beyond 2^30 counts is no dead band, and
+      // converting a larger number to int would be undefined.
+      const double band = non_negative(m, "dead_band_counts", c.dead_band_counts);
+      if (band > double(1L << 30))
+        ctx_.fail(m.find("dead_band_counts")->value_at, m.path("dead_band_counts"),
+                  "a dead band in [0, 2^30] counts", detail::describe(m.find("dead_band_counts")->value));
+      c.dead_band_counts = static_cast<int>(band);
       c.max_speed = positive(m, "max_speed", c.max_speed);
     }
     if (const YamlEntry* e = root.find("encoders")) {

@@ -27,6 +27,8 @@ namespace {
   throw SpecError(SourceLocation{spec.source_path, 0, 0}, key, expected, found);
 }
 
+constexpr long kMaxCountsPerRev = 1L << 30;
+
 std::string lit(double v, bool fp32) { return cpp_literal(v, fp32); }
 
 std::string list(const std::vector<double>& v, bool fp32) {
@@ -70,6 +72,11 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
     if (s.counts_per_rev <= 0)
       reject(spec, "sensors", "encoders with counts_per_rev > 0 (the controller reads counts)",
              "an ideal sensor on " + plant.joint_names[s.joint]);
+    else if (s.counts_per_rev > kMaxCountsPerRev)
+      // The controller reads 32-bit counters: a quarter turn (the jump guard) and the
+      // count differences must stay well inside int32 (firmware/safety.hpp).
+      reject(spec, "sensors", "encoders with counts_per_rev <= 2^30 (32-bit counters)",
+             std::to_string(s.counts_per_rev) + " on " + plant.joint_names[s.joint]);
   const double umax = plant.actuator->torque_limit;
   const double T = cfg.sample_period;
 

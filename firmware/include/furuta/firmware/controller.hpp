@@ -6,10 +6,15 @@
 // that instantiates Controller<M, C>.
 //
 // Each sample, step(state, counts, dt, stop):
-//   1. dt guard (safety.hpp); counts → angles y with dead band and jump guard;
+//   0. the operator stop latches first, whatever else the sample brings (bad period, bad
+//      input, bad estimate): from this sample on every command is Off, torque 0, amplifier
+//      2.5 V, with kOperatorStop, until reset();
+//   1. dt guard (safety.hpp); counts → angles y with dead band and jump guard (modular count
+//      differences, the count accumulated in 64 bits: a counter wrap continues the angle);
 //   2. EKF correction with y; a failed correction or an implausible estimate restarts the
-//      filter from y, commands 0 for the sample (kBadEstimate) and predicts with 0;
-//   3. the supervisor on x̂: the operator stop latches Off (until reset()); a latched Fault
+//      filter from y, commands 0 for the sample (kBadEstimate; mode Off if stopped) and
+//      predicts with 0;
+//   3. the supervisor on x̂: a latched stop keeps Off; a latched Fault
 //      (window left with off_on_leaving_window) stays; else next_phase() with |wrap θ2| and
 //      |θ̇1|, |θ̇2| < catch speed. Commands: swing-up u = swing_up_command(x̂); catch
 //      u = blend(sat(u_swing), u_LQR, t/smoothing); balance u_LQR = −K (x̂ − x_ref), the
@@ -52,7 +57,7 @@ struct Controller {
 
   /// The pendulum hanging at rest with the encoders reading 0 there; swing-up mode.
   static void reset(State& c) noexcept {
-    for (int j = 0; j < NY; ++j) c.last_counts[j] = 0;
+    for (int j = 0; j < NY; ++j) c.last_counts[j] = 0, c.position[j] = 0;
     S y[NY];
     for (int j = 0; j < NY; ++j) y[j] = C::kZeroAngle[j];
     Filter::restart(c.x_bar, c.P, y);
@@ -90,12 +95,15 @@ struct Controller {
   /// One sample: counts of each encoder (ny, spec order), the time since the last sample dt
   /// (s) and the operator stop input.
   static Command step(State& c, const std::int32_t* counts, S dt, bool operator_stop) noexcept {
-    std::uint8_t faults = c.latched;
     if (!c.started) reset(c);
+    // 0. The operator stop, before anything can end the sample.
+    const bool stopped = latch_stop(operator_stop, c.latched);
+    if (stopped) c.mode = Mode::kOff;
+    std::uint8_t faults = c.latched;
     dt = guard_period<C>(dt, faults);
     // 1. Counts → angles.
     S y[NY];
-    read_encoders<C>(counts, c.last_counts, y, faults);
+    read_encoders<C>(counts, c.last_counts, c.position, y, faults);
     // 2. Correction.
     if (!Filter::correct(c.x_bar, c.P, y, c.x_hat) || !plausible_state<C, NX>(c.x_hat)) {
       Filter::restart(c.x_bar, c.P, y);
@@ -105,7 +113,6 @@ struct Controller {
       return make_command(0, c, faults);
     }
     // 3. Supervisor.
-    const bool stopped = latch_stop(operator_stop, c.latched);
     const GeneratedPlant<M> plant{};
     const BasicSupervisorConfig<S>& sw = C::kSupervisor;
     const S th2 = wrap(c.x_hat[kLinkAngle]);

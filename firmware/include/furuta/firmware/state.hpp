@@ -27,7 +27,8 @@ struct ControllerState {
   S x_hat[NX];               ///< corrected estimate x̂(k)
   S x_bar[NX];               ///< prediction x̄(k+1)
   S P[NX * NX];              ///< covariance (row-major): P̄ between samples
-  std::int32_t last_counts[NY];
+  std::int32_t last_counts[NY];    ///< last accepted reading of each encoder
+  std::int64_t position[NY];       ///< accumulated count since reset() (continues across a wrap)
   S x_ref[NX];               ///< LQR reference (the arm angle at the catch)
   S mode_time;               ///< s in the current mode
   Mode mode;
