@@ -236,6 +236,31 @@ void run_edge_cases() {
   EXPECT_TRUE(Ctl::step(c, far_up, S(0.01), false).faults & fw::kBadInput);    // 2^31 − 1, 2^30
   EXPECT_EQ(c.position[0], 0);
   EXPECT_EQ(c.position[1], 0);
+  // The stop given first on a sample whose estimate is rejected (the arm counts rising a
+  // quarter turn a sample, too fast to be plausible; each sample tried on a copy first).
+  Ctl::reset(c), check.on_reset();
+  {
+    std::int32_t rising[2] = {0, 0};
+    bool stopped = false;
+    for (int j = 0; j < 200 && !stopped; ++j) {
+      rising[0] += static_cast<std::int32_t>(Ctl::Constants::kCountsPerRev[0] / 4);
+      typename Ctl::State trial = c;
+      stopped = (Ctl::step(trial, rising, S(0.01), false).faults & fw::kBadEstimate) != 0;
+      const auto cmd = Ctl::step(c, rising, S(0.01), stopped);
+      check.check(cmd, stopped, k++);
+      if (::testing::Test::HasFatalFailure()) return;
+      if (stopped) {
+        EXPECT_TRUE(cmd.faults & fw::kBadEstimate);
+      }
+    }
+    ASSERT_TRUE(stopped) << "no sample rejected the estimate";
+    for (int j = 0; j < 20; ++j) {
+      rising[0] += 7;
+      check.check(Ctl::step(c, rising, S(0.01), false), false, k++);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+  }
+  Ctl::reset(c), check.on_reset();
   // The stop toggling: latched on the first sample with it, whatever follows.
   for (int j = 0; j < 50; ++j) {
     const bool stop = j == 7 || (j > 20 && j % 3 == 0);
@@ -294,7 +319,7 @@ void run_random(long samples, std::uint32_t seed) {
   Checker<Ctl> check;
   std::mt19937 rng(seed);
   std::uniform_int_distribution<std::int32_t> any(kMin, kMax);
-  std::uniform_int_distribution<int> small(-40, 40), pick(0, 999);
+  std::uniform_int_distribution<int> small(-128, 128), pick(0, 999);  // up to N/4 at 512 counts
   std::uniform_real_distribution<double> period(-0.05, 0.2);
   std::int32_t counts[2] = {0, 0};
   for (long k = 0; k < samples; ++k) {
@@ -311,7 +336,11 @@ void run_random(long samples, std::uint32_t seed) {
     else if (q < 30) dt = S(1e9);
     else if (q < 40) dt = S(0);
     else if (q < 200) dt = static_cast<S>(period(rng));
-    const bool stop = pick(rng) == 0 && pick(rng) < 100;  // 1e-4 a sample
+    bool stop = pick(rng) == 0 && pick(rng) < 100;  // 1e-4 a sample
+    if (!stop && pick(rng) < 2) {  // 2e-3 a sample: a stop if the sample rejects its estimate
+      typename Ctl::State trial = c;
+      stop = (Ctl::step(trial, counts, dt, false).faults & fw::kBadEstimate) != 0;
+    }
     check.check(Ctl::step(c, counts, dt, stop), stop, k);
     if (::testing::Test::HasFatalFailure()) return;
     if (pick(rng) == 1 && pick(rng) < 50) Ctl::reset(c), check.on_reset(), counts[0] = counts[1] = 0;
