@@ -67,12 +67,12 @@ void SpecBuilder::read_sensors(const YamlMap& root) {
       for (std::size_t k = start; integer && k < text.size(); ++k)
         integer = std::isdigit(static_cast<unsigned char>(text[k])) != 0;
       const long long value = integer ? std::stoll(text.substr(start)) : 0;  // ≤ 11 digits: fits
-      if (integer && value >= 1 && value <= kMaxCounts) s.counts_per_rev = static_cast<long>(value);
-      if (!integer || value < 1 || value > kMaxCounts) {
+      if (integer && value <= kMaxCounts) s.counts_per_rev = static_cast<long>(value);
+      if (!integer || value > kMaxCounts) {
         const bool negative = !text.empty() && text[0] == '-';
         ctx.fail(counts->value_at, map.path("counts_per_rev"),
-                 "a non-negative integer number of counts per revolution in [1, 2^30] (leave "
-                 "counts_per_rev out for an ideal sensor)",
+                 "a non-negative integer number of counts per revolution, at most 2^30 "
+                 "(0 = ideal sensor)",
                  describe(counts->value) + (negative ? ", a negative number" : ""));
       }
     }

@@ -338,15 +338,16 @@ TEST(SpecErrors, CountsPerRevolution) {
 }
 
 TEST(SpecErrors, CountsPerRevolutionWithinThirtyTwoBitCounters) {
-  // [1, 2^30]: an encoder is read as a 32-bit counter (docs/firmware.md).
-  EXPECT_SPEC_ERROR(error_of(spec({{28, "  - {joint: theta1, counts_per_rev: 0}"}})), 28, 37,
-                    "sensors[0].counts_per_rev", "in [1, 2^30]", "0");
+  // At most 2^30: an encoder is read as a 32-bit counter (docs/firmware.md); 0 is the ideal
+  // sensor of the spec format.
+  EXPECT_EQ(parse_spec(spec({{28, "  - {joint: theta1, counts_per_rev: 0}"}}), "test.yaml")
+                .sensors[0].counts_per_rev, 0);
   EXPECT_SPEC_ERROR(error_of(spec({{28, "  - {joint: theta1, counts_per_rev: 1073741825}"}})), 28, 37,
-                    "sensors[0].counts_per_rev", "in [1, 2^30]", "1073741825");
+                    "sensors[0].counts_per_rev", "at most 2^30", "1073741825");
   EXPECT_SPEC_ERROR(error_of(spec({{28, "  - {joint: theta1, counts_per_rev: 4294967296}"}})), 28, 37,
-                    "sensors[0].counts_per_rev", "in [1, 2^30]", "4294967296");
+                    "sensors[0].counts_per_rev", "at most 2^30", "4294967296");
   EXPECT_SPEC_ERROR(error_of(spec({{28, "  - {joint: theta1, counts_per_rev: 99999999999999}"}})), 28,
-                    37, "sensors[0].counts_per_rev", "in [1, 2^30]", "99999999999999");
+                    37, "sensors[0].counts_per_rev", "at most 2^30", "99999999999999");
   const std::string line = "  - {joint: theta1, counts_per_rev: 1073741824}";
   EXPECT_EQ(parse_spec(spec({{28, line}}), "test.yaml").sensors[0].counts_per_rev, 1L << 30);
   EXPECT_EQ(parse_spec(spec({{28, "  - {joint: theta1, counts_per_rev: 1}"}}), "test.yaml")
