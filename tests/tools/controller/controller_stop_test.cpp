@@ -4,7 +4,7 @@
 // window", the thesis's swing-up law and the double pendulum. From that sample on, until
 // reset(), every command is mode Off, torque 0, amplifier 2.5 V, with kOperatorStop.
 //
-// The bad-estimate sample is found as the brief of the fault says: from reset(), the arm
+// The bad-estimate sample is found as the fault was first reproduced: from reset(), the arm
 // counts rise by a quarter turn per sample (the largest step the jump guard accepts; 128 counts
 // at 512 per revolution), an arm rate beyond the plausible speed. Each sample is first tried on
 // a copy of the controller (plain data; step() is deterministic) without the stop; the stop is
