@@ -2,6 +2,8 @@
 // wrappers. The recursive algorithms are in rigid_body_model_dynamics.cpp.
 #include "furuta/runtime/dynamics/rigid_body_model.hpp"
 
+#include "detail/checks.hpp"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -145,12 +147,6 @@ RigidBodyData::RigidBodyData(const RigidBodyModel& model) {
   kin.coms.setZero(3, model.num_rows());
 }
 
-void RigidBodyModel::check(const char* fn, Eigen::Index got, Eigen::Index want) const {
-  if (got != want)
-    throw std::invalid_argument(std::string("RigidBodyModel::") + fn + ": size " +
-                                std::to_string(got) + ", expected " + std::to_string(want));
-}
-
 void RigidBodyModel::update_transforms(RigidBodyData& d, const ConstVecRef& q) const {
   for (std::size_t k = 0; k < static_cast<std::size_t>(n_); ++k) {
     const double t = q(static_cast<Eigen::Index>(k)) +
@@ -166,7 +162,7 @@ void RigidBodyModel::update_transforms(RigidBodyData& d, const ConstVecRef& q) c
 }
 
 void RigidBodyModel::forward_kinematics(const ConstVecRef& q, ChainKinematics& out) const {
-  check("forward_kinematics", q.size(), n_);
+  detail::require_size("RigidBodyModel::forward_kinematics", "q", q, n_);
   const std::size_t rows = chain_.rows.size();
   out.frames.resize(rows + 1);
   out.joint_origins.resize(3, n_);
@@ -202,9 +198,8 @@ ChainKinematics RigidBodyModel::forward_kinematics(const Eigen::VectorXd& q) con
 }
 
 void RigidBodyModel::mass_matrix(RigidBodyData& d, const ConstVecRef& q, MatRef H) const {
-  check("mass_matrix(q)", q.size(), n_);
-  check("mass_matrix(H rows)", H.rows(), n_);
-  check("mass_matrix(H cols)", H.cols(), n_);
+  detail::require_size("RigidBodyModel::mass_matrix", "q", q, n_);
+  detail::require_size("RigidBodyModel::mass_matrix", "H", H, n_, n_);
   update_transforms(d, q);
   crba(d, H);
 }
@@ -218,10 +213,10 @@ Eigen::MatrixXd RigidBodyModel::mass_matrix(const Eigen::VectorXd& q) const {
 
 void RigidBodyModel::inverse_dynamics(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,
                                       const ConstVecRef& qdd, bool with_gravity, VecRef tau) const {
-  check("inverse_dynamics(q)", q.size(), n_);
-  check("inverse_dynamics(qd)", qd.size(), n_);
-  check("inverse_dynamics(qdd)", qdd.size(), n_);
-  check("inverse_dynamics(tau)", tau.size(), n_);
+  detail::require_size("RigidBodyModel::inverse_dynamics", "q", q, n_);
+  detail::require_size("RigidBodyModel::inverse_dynamics", "qd", qd, n_);
+  detail::require_size("RigidBodyModel::inverse_dynamics", "qdd", qdd, n_);
+  detail::require_size("RigidBodyModel::inverse_dynamics", "tau", tau, n_);
   update_transforms(d, q);
   rnea(d, qd.data(), qdd.data(), with_gravity, tau.data());
 }
@@ -238,9 +233,9 @@ Eigen::VectorXd RigidBodyModel::inverse_dynamics(const Eigen::VectorXd& q,
 
 void RigidBodyModel::bias(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,
                           VecRef h) const {
-  check("bias(q)", q.size(), n_);
-  check("bias(qd)", qd.size(), n_);
-  check("bias(h)", h.size(), n_);
+  detail::require_size("RigidBodyModel::bias", "q", q, n_);
+  detail::require_size("RigidBodyModel::bias", "qd", qd, n_);
+  detail::require_size("RigidBodyModel::bias", "h", h, n_);
   update_transforms(d, q);
   rnea(d, qd.data(), nullptr, false, h.data());
 }
@@ -253,8 +248,8 @@ Eigen::VectorXd RigidBodyModel::bias(const Eigen::VectorXd& q, const Eigen::Vect
 }
 
 void RigidBodyModel::gravity(RigidBodyData& d, const ConstVecRef& q, VecRef g) const {
-  check("gravity(q)", q.size(), n_);
-  check("gravity(g)", g.size(), n_);
+  detail::require_size("RigidBodyModel::gravity", "q", q, n_);
+  detail::require_size("RigidBodyModel::gravity", "g", g, n_);
   update_transforms(d, q);
   rnea(d, nullptr, nullptr, true, g.data());
 }
@@ -268,17 +263,17 @@ Eigen::VectorXd RigidBodyModel::gravity(const Eigen::VectorXd& q) const {
 
 void RigidBodyModel::generalized_forces(const ConstVecRef& qd, const ConstVecRef& u,
                                         VecRef Q) const {
-  check("generalized_forces(qd)", qd.size(), n_);
-  check("generalized_forces(u)", u.size(), B_.cols());
-  check("generalized_forces(Q)", Q.size(), n_);
+  detail::require_size("RigidBodyModel::generalized_forces", "qd", qd, n_);
+  detail::require_size("RigidBodyModel::generalized_forces", "u", u, B_.cols());
+  detail::require_size("RigidBodyModel::generalized_forces", "Q", Q, n_);
   Q.noalias() = B_ * u;
   Q -= b_.cwiseProduct(qd);
 }
 
 void RigidBodyModel::forward_dynamics(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,
                                       const ConstVecRef& u, VecRef qdd) const {
-  check("forward_dynamics(q)", q.size(), n_);
-  check("forward_dynamics(qdd)", qdd.size(), n_);
+  detail::require_size("RigidBodyModel::forward_dynamics", "q", q, n_);
+  detail::require_size("RigidBodyModel::forward_dynamics", "qdd", qdd, n_);
   generalized_forces(qd, u, d.Q);
   update_transforms(d, q);
   crba(d, d.H);
@@ -302,8 +297,8 @@ Eigen::VectorXd RigidBodyModel::forward_dynamics(const Eigen::VectorXd& q,
 void RigidBodyModel::forward_dynamics_aba(RigidBodyData& d, const ConstVecRef& q,
                                           const ConstVecRef& qd, const ConstVecRef& u,
                                           VecRef qdd) const {
-  check("forward_dynamics_aba(q)", q.size(), n_);
-  check("forward_dynamics_aba(qdd)", qdd.size(), n_);
+  detail::require_size("RigidBodyModel::forward_dynamics_aba", "q", q, n_);
+  detail::require_size("RigidBodyModel::forward_dynamics_aba", "qdd", qdd, n_);
   generalized_forces(qd, u, d.Q);
   update_transforms(d, q);
   aba(d, qd.data(), d.Q.data(), qdd.data());
@@ -320,7 +315,7 @@ Eigen::VectorXd RigidBodyModel::forward_dynamics_aba(const Eigen::VectorXd& q,
 
 double RigidBodyModel::kinetic_energy(RigidBodyData& d, const ConstVecRef& q,
                                       const ConstVecRef& qd) const {
-  check("kinetic_energy(qd)", qd.size(), n_);
+  detail::require_size("RigidBodyModel::kinetic_energy", "qd", qd, n_);
   forward_kinematics(q, d.kin);
   double T = 0.0;
   for (std::size_t i = 0; i < chain_.rows.size(); ++i) {

@@ -173,7 +173,6 @@ class RigidBodyModel {
   void state_derivative(RigidBodyData& d, const double* x, const double* u, double* xdot) const;
 
  private:
-  void check(const char* fn, Eigen::Index got, Eigen::Index want) const;
   void update_transforms(RigidBodyData& d, const ConstVecRef& q) const;  // fills d.E, d.r
   // Kernels on the current transforms in d; null qd / qdd mean zero.
   void rnea(RigidBodyData& d, const double* qd, const double* qdd, bool with_gravity,
