@@ -19,12 +19,20 @@ struct Rig {
   static constexpr double kMaxSpeed = 100;
 };
 
+// One sample read from counters that have not wrapped since a reset at count 0: the
+// accumulated position is the last reading itself.
+void read_unwrapped(const std::int32_t* counts, std::int32_t* last, double* y, std::uint8_t& faults) {
+  std::int64_t position[Rig::kNumSensors];
+  for (int j = 0; j < Rig::kNumSensors; ++j) position[j] = last[j];
+  fw::read_encoders<Rig>(counts, last, position, y, faults);
+}
+
 TEST(FirmwareSafety, CountsToAnglesWithDeadBandAndJumpGuard) {
   std::int32_t last[2] = {0, 0};
   double y[2];
   std::uint8_t faults = 0;
   const std::int32_t first[2] = {10, -250};
-  fw::read_encoders<Rig>(first, last, y, faults);
+  read_unwrapped(first, last, y, faults);
   EXPECT_EQ(faults, 0);
   EXPECT_NEAR(y[0], 10 * 2 * M_PI / 512, 1e-15);
   EXPECT_NEAR(y[1], M_PI - 250 * 2 * M_PI / 1000, 1e-15);
@@ -32,13 +40,13 @@ TEST(FirmwareSafety, CountsToAnglesWithDeadBandAndJumpGuard) {
   // Unchanged and within the dead band: read as 0; changed: as counted.
   std::int32_t l2[2] = {1, 0};
   const std::int32_t small[2] = {1, 1};
-  fw::read_encoders<Rig>(small, l2, y, faults);
+  read_unwrapped(small, l2, y, faults);
   EXPECT_EQ(y[0], 0.0);                                     // still at 1 count: 0
   EXPECT_NEAR(y[1], M_PI + 2 * M_PI / 1000, 1e-15);         // moved to 1: 1 count
   // A jump beyond a quarter turn holds the last count and is reported.
   std::int32_t l3[2] = {0, 0};
   const std::int32_t jump[2] = {129, 250};
-  fw::read_encoders<Rig>(jump, l3, y, faults);
+  read_unwrapped(jump, l3, y, faults);
   EXPECT_EQ(faults, fw::kBadInput);
   EXPECT_EQ(l3[0], 0);       // 129 > 512/4: held
   EXPECT_EQ(l3[1], 250);     // 250 = 1000/4: accepted

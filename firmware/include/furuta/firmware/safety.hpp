@@ -91,16 +91,6 @@ void read_encoders(const std::int32_t* counts, std::int32_t* last_counts, std::i
   }
 }
 
-/// The same with the position taken to be the reading itself (a counter that has not wrapped
-/// since a reset at count 0): counts → angles for one sample, last_counts updated.
-template <class C, class S>
-void read_encoders(const std::int32_t* counts, std::int32_t* last_counts, S* y,
-                   std::uint8_t& faults) noexcept {
-  std::int64_t position[C::kNumSensors];
-  for (int j = 0; j < C::kNumSensors; ++j) position[j] = last_counts[j];
-  read_encoders<C>(counts, last_counts, position, y, faults);
-}
-
 /// The operator stop latch: a stop request sets kOperatorStop in latched, which only a reset
 /// clears; true while latched (the motor stays off).
 inline bool latch_stop(bool operator_stop, std::uint8_t& latched) noexcept {
