@@ -36,7 +36,7 @@ int run(const Options& o) {
     modes.push_back({{"eigenvalue", {p.eigenvalue.real(), p.eigenvalue.imag()}},
                      {"margin", p.margin},
                      {"controllable", p.full_rank}});
-    if (p.margin < 1e-3)
+    if (p.margin < kNearlyUncontrollableMargin)
       warnings.push_back("mode " + std::to_string(p.eigenvalue.real()) +
                          (p.eigenvalue.imag() != 0 ? "±" + std::to_string(std::abs(p.eigenvalue.imag())) + "i" : "") +
                          " is nearly uncontrollable (PBH margin " + std::to_string(p.margin) +

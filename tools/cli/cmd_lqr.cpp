@@ -67,7 +67,7 @@ int run(const Options& o) {
   double min_margin = 1;
   for (const PbhMode& p : pbh) min_margin = std::min(min_margin, p.margin);
   const std::string warning =
-      min_margin < 1e-3 ? "a mode is nearly uncontrollable (PBH margin " + std::to_string(min_margin) +
+      min_margin < kNearlyUncontrollableMargin ? "a mode is nearly uncontrollable (PBH margin " + std::to_string(min_margin) +
                               "): the gains are very large, expect saturation and sensitivity to noise"
                         : "";
   if (o.json) {

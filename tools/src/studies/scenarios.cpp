@@ -287,7 +287,7 @@ ScenarioResult run_scenario(const std::string& name, const DynamicsModel& model,
     double margin = 1;
     for (const PbhMode& m : pbh_controllability(s.disc.Phi, s.disc.Gamma)) margin = std::min(margin, m.margin);
     r.figures["min_pbh_margin"] = margin;
-    if (margin < 1e-3)
+    if (margin < kNearlyUncontrollableMargin)
       r.notes.push_back("a mode about upright is nearly uncontrollable (PBH margin " + fmt(margin) +
                         "): LQR gains are very large, the torque saturates and noise is amplified");
     return r;

@@ -45,6 +45,9 @@ struct NumericalRank {
 /// @throws std::invalid_argument if an entry of M is not finite.
 NumericalRank numerical_rank(const ConstMatrixRef& M, double tolerance = -1.0);
 
+/// Below this PBH margin a mode is reported as nearly uncontrollable (or unobservable).
+inline constexpr double kNearlyUncontrollableMargin = 1e-3;
+
 /// One eigenvalue of A with its PBH margin (see above).
 struct PbhMode {
   std::complex<double> eigenvalue;  ///< λ (each eigenvalue as often as its multiplicity)
