@@ -57,6 +57,12 @@ class SpecBuilder {
   void check_positive(const SpecExpr& e, const GiNaC::exmap& values,
                       const std::string& expected) const;
   void check_inertia(const Body& body, const GiNaC::exmap& values) const;
+  /// Every revolute joint moves inertia: the mass matrix H(q), evaluated at two generic
+  /// configurations, is positive definite at one of them at least.
+  void check_mass_matrix(const GiNaC::exmap& values) const;
+  /// " (with --set NAME=VALUE, …)": the overrides the expressions' values depend on (directly
+  /// or through derived parameters), for the message of an error they may have caused; "" if none.
+  std::string override_note(const std::vector<const SpecExpr*>& exprs) const;
 
   /// Index of the row named `name`, or -1.
   int find_row(const std::string& name) const;

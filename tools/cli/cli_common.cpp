@@ -98,14 +98,17 @@ void write_files_atomically(const std::string& dir,
                             const std::vector<std::pair<std::string, std::string>>& files) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw UsageError("cannot create directory " + dir + ": " + ec.message());
   // Every target must be a file (or absent) before anything is replaced, so that the set is
   // written whole or not at all.
   for (const auto& [name, content] : files) {
     const fs::path target = fs::path(dir) / name;
     if (fs::exists(target, ec) && !fs::is_regular_file(target, ec))
       throw UsageError("cannot write " + target.string() + ": it exists and is not a file");
+  }
+  for (const auto& [name, content] : files) {
+    const fs::path parent = (fs::path(dir) / name).parent_path();
+    fs::create_directories(parent, ec);
+    if (ec) throw UsageError("cannot create directory " + parent.string() + ": " + ec.message());
   }
   std::vector<std::pair<fs::path, fs::path>> staged;
   auto discard = [&] {
@@ -114,7 +117,7 @@ void write_files_atomically(const std::string& dir,
   };
   for (const auto& [name, content] : files) {
     const fs::path target = fs::path(dir) / name;
-    const fs::path tmp = fs::path(dir) / ("." + name + ".tmp" + std::to_string(::getpid()));
+    const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
     errno = 0;
     std::ofstream out(tmp, std::ios::binary);
     const int open_error = errno;  // read before anything else can change it

@@ -56,7 +56,7 @@ int run_guarded(const std::function<int()>& body);
 
 /// Writes all files or none: every target must be a file or absent; each goes to a temporary
 /// file beside its target first, and only when every one is written are they renamed into
-/// place. Creates `dir` if needed. An output that cannot be written is a UsageError (exit 2)
+/// place. Creates `dir` (and the subdirectories in names such as "furuta/firmware/x.hpp") if needed. An output that cannot be written is a UsageError (exit 2)
 /// with the operating system's reason, read when the error happened.
 void write_files_atomically(const std::string& dir,
                             const std::vector<std::pair<std::string, std::string>>& files);

@@ -14,15 +14,17 @@ void add_chain_command(CLI::App& app) {
       "chain", "Write the spec of an n-link Furuta pendulum (slender bars), for scaling studies");
   cmd->add_option("-n,--links", *links, "Number of pendulum links (1 to 12)")
       ->check(CLI::Range(1, 12));
-  cmd->add_option("-o,--output", *out, "Output file (default: standard output)");
-  cmd->callback([links, out] {
+  CLI::Option* output = cmd->add_option("-o,--output", *out, "Output file (default: standard output)");
+  cmd->callback([links, out, output] {
     exit_code() = run_guarded([&] {
       const std::string text = make_n_link_spec(*links);
-      if (out->empty()) {
+      if (output->count() == 0) {
         std::cout << text;
         return 0;
       }
       const size_t slash = out->find_last_of('/');
+      if (out->empty() || slash + 1 == out->size())
+        throw UsageError("-o: expected a file name, found '" + *out + "'");
       write_files_atomically(slash == std::string::npos ? "." : out->substr(0, slash),
                              {{slash == std::string::npos ? *out : out->substr(slash + 1), text}});
       return 0;

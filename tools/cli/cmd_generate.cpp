@@ -41,11 +41,13 @@ int run_generate(const GenerateOptions& o) {
                                         ? default_controller_config()
                                         : load_controller_config(o.controller_config);
     const ControllerFiles c = generate_controller(spec, config, o.name);
-    write_files_atomically(o.out_dir, {{c.model.header_name, c.model.header},
-                                       {c.model.source_name, c.model.source},
-                                       {c.controller.header_name, c.controller.header},
-                                       {c.controller.source_name, c.controller.source}});
-    write_files_atomically(o.out_dir + "/furuta/firmware", c.firmware_headers);
+    // One set: the model, the controller and the firmware headers it includes.
+    std::vector<std::pair<std::string, std::string>> set{{c.model.header_name, c.model.header},
+                                                         {c.model.source_name, c.model.source},
+                                                         {c.controller.header_name, c.controller.header},
+                                                         {c.controller.source_name, c.controller.source}};
+    for (const auto& [name, text] : c.firmware_headers) set.emplace_back("furuta/firmware/" + name, text);
+    write_files_atomically(o.out_dir, set);
     if (!o.quiet)
       std::cout << "wrote " << o.out_dir << "/" << c.controller.header_name << ", "
                 << c.controller.source_name << ", " << c.model.header_name << " and "

@@ -27,7 +27,7 @@ int run(const Options& o) {
   const Eigen::MatrixXd D = m.plant.measurement_matrix(model.num_joints());
   const NumericalRank rc = numerical_rank(controllability_matrix(d.Phi, d.Gamma));
   const NumericalRank ro = numerical_rank(observability_matrix(d.Phi, D));
-  const std::vector<PbhMode> pbh = pbh_controllability(d.Phi, d.Gamma);
+  const std::vector<PbhMode> pbh = pbh_controllability_in_best_units(d.Phi, d.Gamma);
   const Eigen::VectorXcd eig = eigenvalues(d.Phi);
 
   nlohmann::json warnings = nlohmann::json::array();
@@ -35,11 +35,12 @@ int run(const Options& o) {
   for (const PbhMode& p : pbh) {
     modes.push_back({{"eigenvalue", {p.eigenvalue.real(), p.eigenvalue.imag()}},
                      {"margin", p.margin},
+                     {"scaled_margin", p.scaled_margin},
                      {"controllable", p.full_rank}});
-    if (p.margin < kNearlyUncontrollableMargin)
+    if (nearly_uncontrollable(p))
       warnings.push_back("mode " + std::to_string(p.eigenvalue.real()) +
                          (p.eigenvalue.imag() != 0 ? "±" + std::to_string(std::abs(p.eigenvalue.imag())) + "i" : "") +
-                         " is nearly uncontrollable (PBH margin " + std::to_string(p.margin) +
+                         " is nearly uncontrollable (PBH margin " + std::to_string(p.scaled_margin) + " in the best units" +
                          "): expect very large feedback gains");
   }
   if (o.json) {

@@ -55,19 +55,19 @@ int run(const Options& o) {
   try {
     if (o.continuous) {
       res = lqr(lin.F, lin.G, Q, R);
-      pbh = pbh_controllability(lin.F, lin.G);
+      pbh = pbh_controllability_in_best_units(lin.F, lin.G);
     } else {
       const Discretization d = c2d(lin.F, lin.G, o.dt);
       res = dlqr(d.Phi, d.Gamma, Q, R);
-      pbh = pbh_controllability(d.Phi, d.Gamma);
+      pbh = pbh_controllability_in_best_units(d.Phi, d.Gamma);
     }
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  double min_margin = 1;
-  for (const PbhMode& p : pbh) min_margin = std::min(min_margin, p.margin);
+  double min_margin = 1, min_scaled = 1;
+  for (const PbhMode& p : pbh) min_margin = std::min(min_margin, p.margin), min_scaled = std::min(min_scaled, p.scaled_margin);
   const std::string warning =
-      min_margin < kNearlyUncontrollableMargin ? "a mode is nearly uncontrollable (PBH margin " + std::to_string(min_margin) +
+      min_scaled < kNearlyUncontrollableMargin ? "a mode is nearly uncontrollable (PBH margin " + std::to_string(min_scaled) + " in the best units" +
                               "): the gains are very large, expect saturation and sensitivity to noise"
                         : "";
   if (o.json) {
@@ -80,6 +80,7 @@ int run(const Options& o) {
     j["eig_closed_loop"] = to_json(res.closed_loop_eigenvalues);
     j["riccati_residual"] = res.residual;
     j["min_pbh_margin"] = min_margin;
+    j["min_pbh_margin_best_units"] = min_scaled;
     if (!warning.empty()) j["warning"] = warning;
     std::cout << j.dump(2) << "\n";
     return 0;

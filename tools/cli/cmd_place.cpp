@@ -1,7 +1,10 @@
 // furuta place SPEC --dt T --poles p1,… [--at …] [--json]
+#include <algorithm>
+#include <cmath>
 #include <complex>
 #include <iostream>
 #include <regex>
+#include <sstream>
 
 #include "cli_json.hpp"
 #include "cli_model.hpp"
@@ -38,6 +41,43 @@ std::vector<std::complex<double>> parse_poles(const std::string& text) {
   return poles;
 }
 
+// What a user should hear about the poles asked for, though they can be placed: a pole on
+// or outside the unit circle makes the closed loop (marginally) unstable; a repeated pole
+// gives a Jordan block, whose eigenvalues move as the square root (or a higher root) of a
+// model error, so the design is fragile; and poles the placement missed.
+std::vector<std::string> pole_warnings(const std::vector<std::complex<double>>& poles,
+                                       const Eigen::VectorXcd& achieved) {
+  std::vector<std::string> w;
+  auto text = [](std::complex<double> p) {
+    std::ostringstream os;
+    os << p.real();
+    if (p.imag() != 0) os << (p.imag() < 0 ? "-" : "+") << std::abs(p.imag()) << "j";
+    return os.str();
+  };
+  for (size_t i = 0; i < poles.size(); ++i) {
+    if (std::abs(poles[i]) >= 1)
+      w.push_back("pole " + text(poles[i]) + " is not inside the unit circle (|p| = " +
+                  std::to_string(std::abs(poles[i])) + "): the closed loop is not asymptotically stable");
+    for (size_t j = 0; j < i; ++j)
+      if (std::abs(poles[i] - poles[j]) <= 1e-9 * std::max(1.0, std::abs(poles[i]))) {
+        w.push_back("pole " + text(poles[i]) + " is repeated: the closed loop has a Jordan block, "
+                    "whose eigenvalues move with the root of any model error");
+        break;
+      }
+  }
+  // Each requested pole against the nearest achieved eigenvalue.
+  double worst = 0;
+  for (const auto& p : poles) {
+    double nearest = INFINITY;
+    for (int i = 0; i < achieved.size(); ++i) nearest = std::min(nearest, std::abs(achieved[i] - p));
+    worst = std::max(worst, nearest / std::max(1.0, std::abs(p)));
+  }
+  if (worst > 1e-6)
+    w.push_back("the achieved eigenvalues differ from the poles asked for by up to " + std::to_string(worst) +
+                " (relative): the placement is ill-conditioned for these poles");
+  return w;
+}
+
 int run(const Options& o) {
   const LoadedModel m = load_model(o.spec);
   const DynamicsModel& model = *m.model;
@@ -56,15 +96,18 @@ int run(const Options& o) {
     throw UsageError(e.what());
   }
   const Eigen::VectorXcd achieved = eigenvalues(d.Phi - d.Gamma * K);
+  const std::vector<std::string> warnings = pole_warnings(poles, achieved);
   if (o.json) {
     nlohmann::json j;
     j["state"] = model.state_names();
     j["dt"] = o.dt;
     j["K"] = to_json(K);
     j["eig_closed_loop"] = to_json(achieved);
+    j["warnings"] = warnings;
     std::cout << j.dump(2) << "\n";
     return 0;
   }
+  for (const std::string& w : warnings) std::cout << "warning: " << w << "\n";
   std::cout << "Pole placement for " << model.name() << " at " << o.at << ", T = " << o.dt
             << " s; u = -K x\nK =\n" << to_text(K) << "\nachieved eigenvalues:";
   for (int i = 0; i < achieved.size(); ++i) std::cout << " " << achieved[i];

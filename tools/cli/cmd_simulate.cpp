@@ -92,7 +92,14 @@ int run(const Options& o) {
   for (const ScenarioInfo& s : scenario_catalogue()) known = known || s.name == o.scenario;
   if (!known) throw UsageError("--scenario: unknown scenario '" + o.scenario + "' (see furuta simulate --list)");
 
-  const ScenarioResult r = run_scenario(o.scenario, model, m.plant, so);
+  // run_scenario refuses a model or options the scenario does not fit (std::invalid_argument):
+  // bad input, exit 2.
+  ScenarioResult r;
+  try {
+    r = run_scenario(o.scenario, model, m.plant, so);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--scenario ") + o.scenario + ": " + e.what());
+  }
   const std::vector<std::string> csvs = csv_paths(o, r);
   for (size_t i = 0; i < csvs.size(); ++i) r.runs[i].log.write_csv(csvs[i]);
   if (!o.plot.empty()) render_plot(csvs, r.plot, o.plot);

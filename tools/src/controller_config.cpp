@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -45,7 +47,7 @@ class Reader {
     if (const YamlEntry* e = root.find("lqr")) {
       const YamlMap m(ctx_, *e, "lqr", {"q_diag", "r"}, "the LQR weights");
       if (const YamlEntry* q = m.find("q_diag")) {
-        c.q_diag = list(*q, m.path("q_diag"));
+        c.q_diag = list(*q, m.path("q_diag"), /*non_negative=*/true);
         c.q_diag_at = q->value_at;
       }
       c.r = positive(m, "r", c.r);
@@ -96,9 +98,9 @@ class Reader {
       // Counts are 32-bit (firmware/safety.hpp): a band beyond 2^30 counts is no dead band, and
       // converting a larger number to int would be undefined.
       const double band = non_negative(m, "dead_band_counts", c.dead_band_counts);
-      if (band > double(1L << 30))
+      if (band > double(1L << 30) || band != std::floor(band))
         ctx_.fail(m.find("dead_band_counts")->value_at, m.path("dead_band_counts"),
-                  "a dead band in [0, 2^30] counts", detail::describe(m.find("dead_band_counts")->value));
+                  "a whole number of counts in [0, 2^30]", detail::describe(m.find("dead_band_counts")->value));
       c.dead_band_counts = static_cast<int>(band);
       c.max_speed = positive(m, "max_speed", c.max_speed);
     }
@@ -109,6 +111,7 @@ class Reader {
         c.zero_angles_at = z->value_at;
       }
     }
+    if (c.single_precision) check_float_range();
     return c;
   }
 
@@ -119,8 +122,12 @@ class Reader {
     try {
       const detail::ParsedExpr p = detail::parse_expression(node.Scalar(), detail::ExprSymbols{});
       const GiNaC::ex v = p.value.evalf();
-      if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-        return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+      if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+        const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+        if (!std::isfinite(d)) ctx_.fail(at, key, "a finite number", detail::describe(node));
+        numbers_.push_back({d, at, key, detail::describe(node)});
+        return d;
+      }
     } catch (const detail::ExprError& e) {
       ctx_.fail(YamlContext::shifted(at, e.offset), key, e.expected, e.found);
     }
@@ -136,12 +143,39 @@ class Reader {
   }
   double positive(const YamlMap& m, const std::string& key, double fallback) { return value(m, key, fallback, 0, true); }
   double non_negative(const YamlMap& m, const std::string& key, double fallback) { return value(m, key, fallback, 0, false); }
-  std::vector<double> list(const YamlEntry& e, const std::string& key) {
+  std::vector<double> list(const YamlEntry& e, const std::string& key, bool non_negative = false) {
     if (!e.value.IsSequence() || e.value.size() == 0) ctx_.fail(e.value_at, key, "a list of numbers", detail::describe(e.value));
     std::vector<double> v;
-    for (size_t i = 0; i < e.value.size(); ++i) v.push_back(number(e.value[i], key + "[" + std::to_string(i) + "]"));
+    for (size_t i = 0; i < e.value.size(); ++i) {
+      const std::string k = key + "[" + std::to_string(i) + "]";
+      v.push_back(number(e.value[i], k));
+      if (non_negative && v.back() < 0)
+        ctx_.fail(ctx_.content_at(e.value[i]), k, "a number >= 0 (a weight)", detail::describe(e.value[i]));
+    }
     return v;
   }
+  /// A float controller writes every number as a float literal: one beyond FLT_MAX would be
+  /// inf, a non-zero one below FLT_MIN (subnormal or 0) would lose what was asked for.
+  void check_float_range() const {
+    for (const Number& n : numbers_) {
+      const double a = std::fabs(n.value);
+      if (a > double(FLT_MAX) || (a != 0 && a < double(FLT_MIN)))
+        ctx_.fail(n.at, n.key, "a number a float holds (0 or " + fmt_g(FLT_MIN) + " <= |x| <= " +
+                  fmt_g(FLT_MAX) + "; scalar: float)", n.text);
+    }
+  }
+  static std::string fmt_g(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+  }
+
+  struct Number {
+    double value;
+    SourceLocation at;
+    std::string key, text;
+  };
+  std::vector<Number> numbers_;  ///< every number read, for the float check at the end
 
   std::string text_;
   YamlContext ctx_;

@@ -22,9 +22,15 @@ namespace furuta {
 
 namespace {
 
+/// A spec the controller cannot be exported for: the error stands where the spec says what
+/// is refused (`at`), or at the top of the file when nothing in it does.
+[[noreturn]] void reject(const ModelSpec& spec, const SourceLocation& at, const std::string& key,
+                         const std::string& expected, const std::string& found) {
+  throw SpecError(at.line > 0 ? at : SourceLocation{spec.source_path, 1, 1}, key, expected, found);
+}
 [[noreturn]] void reject(const ModelSpec& spec, const std::string& key, const std::string& expected,
                          const std::string& found) {
-  throw SpecError(SourceLocation{spec.source_path, 0, 0}, key, expected, found);
+  reject(spec, SourceLocation{}, key, expected, found);
 }
 
 constexpr long kMaxCountsPerRev = 1L << 30;
@@ -66,17 +72,21 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
            std::to_string(model.num_inputs()));
   if (nq < 2) reject(spec, "dh", "an arm and at least one pendulum link", std::to_string(nq) + " joint");
   if (!plant.actuator || plant.actuator->torque_limit <= 0)
-    reject(spec, "actuator.torque_limit", "a torque limit (the swing-up saturates at it)", "none");
+    reject(spec, spec.actuator ? spec.actuator->where : SourceLocation{}, "actuator.torque_limit", "a torque limit (the swing-up saturates at it)", "none");
   if (plant.sensors.empty()) reject(spec, "sensors", "encoders on the measured joints", "no sensor");
-  for (const SensorSpec& s : plant.sensors)
+  for (size_t i = 0; i < plant.sensors.size(); ++i) {
+    const SensorSpec& s = plant.sensors[i];
+    const SourceLocation at = i < spec.sensors.size() ? spec.sensors[i].where : SourceLocation{};
+    const std::string key = "sensors[" + std::to_string(i) + "].counts_per_rev";
     if (s.counts_per_rev <= 0)
-      reject(spec, "sensors", "encoders with counts_per_rev > 0 (the controller reads counts)",
+      reject(spec, at, key, "encoders with counts_per_rev > 0 (the controller reads counts)",
              "an ideal sensor on " + plant.joint_names[s.joint]);
     else if (s.counts_per_rev > kMaxCountsPerRev)
       // The controller reads 32-bit counters: a quarter turn (the jump guard) and the
       // count differences must stay well inside int32 (firmware/safety.hpp).
-      reject(spec, "sensors", "encoders with counts_per_rev <= 2^30 (32-bit counters)",
+      reject(spec, at, key, "encoders with counts_per_rev <= 2^30 (32-bit counters)",
              std::to_string(s.counts_per_rev) + " on " + plant.joint_names[s.joint]);
+  }
   const double umax = plant.actuator->torque_limit;
   const double T = cfg.sample_period;
 
@@ -91,7 +101,16 @@ ControllerFiles generate_controller(const ModelSpec& spec, const ControllerConfi
                       std::to_string(nx) + " weights (one per state)", std::to_string(cfg.q_diag.size()));
     Q = Eigen::Map<const Eigen::VectorXd>(cfg.q_diag.data(), nx).asDiagonal();
   }
-  const LqrResult lqr = dlqr(d.Phi, d.Gamma, Q, Eigen::MatrixXd::Identity(1, 1) * cfg.r);
+  // The weights are checked in the config (finite, ≥ 0, r > 0); what is left is a Riccati
+  // equation with no stabilising solution for them (an undetectable mode): said at q_diag.
+  LqrResult lqr;
+  try {
+    lqr = dlqr(d.Phi, d.Gamma, Q, Eigen::MatrixXd::Identity(1, 1) * cfg.r);
+  } catch (const std::exception& e) {
+    throw SpecError(cfg.q_diag.empty() ? SourceLocation{spec.source_path, 1, 1} : cfg.q_diag_at,
+                    "lqr.q_diag", "weights for which the LQR Riccati equation has a stabilising solution",
+                    e.what());
+  }
 
   // The swing-up on this model: its energies U_h, E_d, the coupling κ and the terms it
   // computes with, as the runtime's law (the same code) has them.

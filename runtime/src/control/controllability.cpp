@@ -4,6 +4,7 @@
 #include "furuta/runtime/control/controllability.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -33,9 +34,70 @@ double sigma_min(const MatrixXcd& M) {
   return svd.singularValues()(svd.singularValues().size() - 1);
 }
 
+// The smallest PBH margin over the eigenvalues λ of (A, B) scaled by the positive diagonal D
+// (states) and S (inputs): A' = D⁻¹AD, B' = D⁻¹BS, margin σ_min([λI − A', B']) / ‖[A' B']‖₂.
+// t holds log₂ of the n entries of D, then the m of S.
+double scaled_min_margin(const MatrixXd& A, const MatrixXd& B, const Eigen::VectorXcd& lambdas,
+                         const Eigen::VectorXd& t) {
+  const Eigen::Index n = A.rows(), m = B.cols();
+  MatrixXd AB(n, n + m);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) AB(i, j) = A(i, j) * std::exp2(t(j) - t(i));
+    for (Eigen::Index k = 0; k < m; ++k) AB(i, n + k) = B(i, k) * std::exp2(t(n + k) - t(i));
+  }
+  const double norm = Eigen::JacobiSVD<MatrixXd>(AB).singularValues()(0);
+  if (!(norm > 0.0)) return 0.0;
+  MatrixXcd M = AB.cast<std::complex<double>>();
+  M.leftCols(n) = -M.leftCols(n);
+  double worst = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < lambdas.size(); ++i) {
+    M.leftCols(n).diagonal().array() += lambdas(i);
+    worst = std::min(worst, sigma_min(M) / norm);
+    M.leftCols(n).diagonal().array() -= lambdas(i);
+  }
+  return worst;
+}
+
+// max over D, S of scaled_min_margin (for one λ: the margin of that mode in its best units):
+// a pattern search on the log₂ scales from D = I, S = I with steps h = 4, 2, 1, …, 1/128 (a
+// factor 2^(1/128) ≈ 1.005 at the end). At each h, every coordinate is moved by ±h while
+// that improves; when none does, every pair of coordinates by (±h, ±h) — σ_min is not smooth
+// where singular values cross, and a ridge there can run diagonally. Scales stay in 2^±40.
+double best_scaled_margin(const MatrixXd& A, const MatrixXd& B, const Eigen::VectorXcd& lambdas) {
+  const Eigen::Index k = A.rows() + B.cols();
+  Eigen::VectorXd t = Eigen::VectorXd::Zero(k);
+  double best = scaled_min_margin(A, B, lambdas, t);
+  // Moves t by `step` (a few nonzero entries); keeps the move if it improves.
+  auto try_move = [&](const Eigen::VectorXd& step) {
+    const Eigen::VectorXd next = t + step;
+    if (next.cwiseAbs().maxCoeff() > 40.0) return false;
+    const double v = scaled_min_margin(A, B, lambdas, next);
+    if (!(v > best * (1 + 1e-12))) return false;
+    best = v;
+    t = next;
+    return true;
+  };
+  for (double h = 4.0; h >= 1.0 / 128; h /= 2) {
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (Eigen::Index c = 0; c < k; ++c)
+        for (const double sign : {1.0, -1.0}) improved |= try_move(sign * h * Eigen::VectorXd::Unit(k, c));
+      for (Eigen::Index c = 0; c < k && !improved; ++c)
+        for (Eigen::Index e = c + 1; e < k && !improved; ++e)
+          for (const double sc : {1.0, -1.0})
+            for (const double se : {1.0, -1.0})
+              if (!improved)
+                improved = try_move(h * (sc * Eigen::VectorXd::Unit(k, c) + se * Eigen::VectorXd::Unit(k, e)));
+    }
+  }
+  return best;
+}
+
 // PBH for (A, B): M(λ) = [λI − A, B]. The observability test calls it with (Aᵀ, Cᵀ), since
-// σ([λI − A; C]) = σ([λI − Aᵀ, Cᵀ]) and eig(Aᵀ) = eig(A).
-std::vector<PbhMode> pbh(const ConstMatrixRef& A, const ConstMatrixRef& B, double tolerance) {
+// σ([λI − A; C]) = σ([λI − Aᵀ, Cᵀ]) and eig(Aᵀ) = eig(A); a diagonal scaling of Aᵀ's states
+// and of Cᵀ's columns is one of A's states and of C's outputs.
+std::vector<PbhMode> pbh(const ConstMatrixRef& A, const ConstMatrixRef& B, double tolerance,
+                         bool best_units) {
   const Eigen::Index n = A.rows(), m = B.cols();
   std::vector<PbhMode> modes;
   if (n == 0) return modes;
@@ -44,6 +106,7 @@ std::vector<PbhMode> pbh(const ConstMatrixRef& A, const ConstMatrixRef& B, doubl
   AB << A, B;
   const double scale = Eigen::JacobiSVD<MatrixXd>(AB).singularValues()(0);
   const Eigen::VectorXcd lambdas = Eigen::EigenSolver<MatrixXd>(A, false).eigenvalues();
+  const MatrixXd Ad = A, Bd = B;
   MatrixXcd M(n, n + m);
   M.rightCols(m) = B.cast<std::complex<double>>();
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -55,6 +118,9 @@ std::vector<PbhMode> pbh(const ConstMatrixRef& A, const ConstMatrixRef& B, doubl
     mode.eigenvalue = lambda;
     mode.margin = scale > 0.0 ? sigma_min(M) / scale : 0.0;
     mode.full_rank = mode.margin > tolerance;
+    if (best_units)
+      mode.scaled_margin = m > 0 ? std::max(mode.margin, best_scaled_margin(Ad, Bd, lambdas.segment(i, 1)))
+                                 : mode.margin;
     modes.push_back(mode);
   }
   return modes;
@@ -97,7 +163,15 @@ std::vector<PbhMode> pbh_controllability(const ConstMatrixRef& A, const ConstMat
   check_pair("pbh_controllability", A, B, true);
   detail::require_finite("pbh_controllability", "A", A);
   detail::require_finite("pbh_controllability", "B", B);
-  return pbh(A, B, tolerance);
+  return pbh(A, B, tolerance, false);
+}
+
+std::vector<PbhMode> pbh_controllability_in_best_units(const ConstMatrixRef& A, const ConstMatrixRef& B,
+                                                       double tolerance) {
+  check_pair("pbh_controllability_in_best_units", A, B, true);
+  detail::require_finite("pbh_controllability_in_best_units", "A", A);
+  detail::require_finite("pbh_controllability_in_best_units", "B", B);
+  return pbh(A, B, tolerance, true);
 }
 
 std::vector<PbhMode> pbh_observability(const ConstMatrixRef& A, const ConstMatrixRef& C,
@@ -105,7 +179,7 @@ std::vector<PbhMode> pbh_observability(const ConstMatrixRef& A, const ConstMatri
   check_pair("pbh_observability", A, C, false);
   detail::require_finite("pbh_observability", "A", A);
   detail::require_finite("pbh_observability", "C", C);
-  return pbh(A.transpose(), C.transpose(), tolerance);
+  return pbh(A.transpose(), C.transpose(), tolerance, false);
 }
 
 }  // namespace furuta

@@ -174,5 +174,90 @@ TEST(BadInput, NonFiniteAndOutOfRangeValues) {
   std::filesystem::remove_all(dir);
 }
 
+// Controller config numbers: finite, representable in the controller's float, whole where
+// counted, weights >= 0; each error names the file, line, column and key.
+TEST(BadInput, ControllerConfigNumbers) {
+  const auto dir = fresh_dir("config_numbers");
+  const std::string single = "'" + example("furuta_single") + "'";
+  const std::pair<std::string, std::string> cases[] = {
+      {"sample_period: 1e400", "ctl.yaml:1:16: error: sample_period: expected a finite number"},
+      {"lqr: {r: 1e300}", "ctl.yaml:1:10: error: lqr.r: expected a number a float holds"},
+      {"estimator: {initial_variance: 1e-300}", "ctl.yaml:1:31: error: estimator.initial_variance: expected a number a float holds"},
+      {"switch: {smoothing_time: 1e-300}", "switch.smoothing_time: expected a number a float holds"},
+      {"lqr: {q_diag: [1, -1, 1, 0]}", "ctl.yaml:1:19: error: lqr.q_diag[1]: expected a number >= 0"},
+      {"lqr: {q_diag: [0, 0, 0, 0]}", "ctl.yaml:1:15: error: lqr.q_diag: expected weights for which the LQR Riccati"},
+      {"safety: {dead_band_counts: 2.7}", "safety.dead_band_counts: expected a whole number of counts"},
+      {"safety: {dead_band_counts: 1e10}", "safety.dead_band_counts: expected a whole number of counts"},
+  };
+  for (const auto& [text, message] : cases) {
+    std::ofstream(dir / "ctl.yaml") << text << "\n";
+    const CliRun r = furuta("generate " + single + " --controller '" + (dir / "ctl.yaml").string() + "' -o '" +
+                            (dir / "out").string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << text << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << text << "\n" << r.err;
+  }
+  // In double precision, 1e-300 is a number like any other.
+  std::ofstream(dir / "ctl.yaml") << "scalar: double\nestimator: {initial_variance: 1e-300}\n";
+  EXPECT_EQ(furuta("generate " + single + " --controller '" + (dir / "ctl.yaml").string() + "' --quiet -o '" +
+                   (dir / "double").string() + "'").exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+// Errors caused by --set name the override; a spec the controller cannot take names the line;
+// degenerate links are a spec error, not an internal one later.
+TEST(BadInput, MessagesNameTheirCause) {
+  const std::string single = "'" + example("furuta_single") + "'";
+  const CliRun mass = furuta("inspect " + single + " --set m2=-1");
+  EXPECT_EQ(mass.exit_code, 2);
+  EXPECT_NE(mass.err.find("furuta_single.yaml:47:18: error: dh[2].link.mass: expected a mass >= 0, found 'm2' = -1 "
+                          "(with --set m2=-1)"), std::string::npos) << mass.err;
+  // An inertia tensor (yy: I2, zz: I2), and only the override that reaches it is named.
+  const CliRun inertia = furuta("inspect " + single + " --set b1=0.2 --set I2=-1");
+  EXPECT_EQ(inertia.exit_code, 2);
+  EXPECT_NE(inertia.err.find("dh[2].link.inertia: expected a positive semi-definite inertia tensor"),
+            std::string::npos) << inertia.err;
+  EXPECT_NE(inertia.err.find("(with --set I2=-1)"), std::string::npos) << inertia.err;
+  const CliRun degenerate = furuta("eval " + single + " --set a1=0 --set l1=0 --q 0,0.3");
+  EXPECT_EQ(degenerate.exit_code, 2) << degenerate.out;
+  EXPECT_NE(degenerate.err.find("joint theta2 moves no inertia"), std::string::npos) << degenerate.err;
+  EXPECT_NE(degenerate.err.find("(with --set a1=0, --set l1=0)"), std::string::npos) << degenerate.err;
+  EXPECT_EQ(furuta("verify " + single + " --set a1=0 --set l1=0 --samples 5").exit_code, 2);
+
+  const auto dir = fresh_dir("messages");
+  std::string text = slurp(example("furuta_single"));
+  const std::string encoder = "- {joint: theta2, counts_per_rev: 512}";
+  ASSERT_NE(text.find(encoder), std::string::npos);
+  text.replace(text.find(encoder), encoder.size(), "- {joint: theta2}");
+  std::ofstream(dir / "ideal.yaml") << text;
+  const CliRun ideal = furuta("generate '" + (dir / "ideal.yaml").string() + "' --controller -o '" +
+                              (dir / "out").string() + "'");
+  EXPECT_EQ(ideal.exit_code, 2);
+  EXPECT_NE(ideal.err.find("ideal.yaml:51:5: error: sensors[1].counts_per_rev: expected encoders with "
+                           "counts_per_rev > 0"), std::string::npos) << ideal.err;
+  const CliRun chain = furuta("chain --links 2 -o ''");
+  EXPECT_EQ(chain.exit_code, 2);
+  EXPECT_NE(chain.err.find("-o: expected a file name"), std::string::npos) << chain.err;
+  const CliRun swing = furuta("simulate '" + example("furuta_double") + "' --scenario swingup");
+  EXPECT_EQ(swing.exit_code, 2) << swing.err;
+  EXPECT_NE(swing.err.find("--scenario swingup"), std::string::npos) << swing.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+// The controller's outputs (model, controller, firmware headers) are one set: a firmware header
+// that cannot be written leaves the model and controller files as they were.
+TEST(BadInput, ControllerOutputsAreOneSet) {
+  const auto dir = fresh_dir("controller_set");
+  std::filesystem::create_directories(dir / "furuta" / "firmware" / "ekf.hpp");
+  std::ofstream(dir / "furuta_single.hpp") << "// earlier header\n";
+  const auto before = snapshot(dir);
+  const CliRun r = furuta("generate '" + example("furuta_single") + "' --controller -o '" + dir.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("ekf.hpp: it exists and is not a file"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(dir), before);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace furuta::test

@@ -92,9 +92,49 @@ TEST(Lqr, ThesisDoublePendulumWarnsOfANearlyUncontrollableMode) {
   ASSERT_TRUE(j.contains("warning"));
   EXPECT_NE(j["warning"].get<std::string>().find("nearly uncontrollable"), std::string::npos);
   EXPECT_LT(j["min_pbh_margin"].get<double>(), 1e-3);
+  EXPECT_LT(j["min_pbh_margin_best_units"].get<double>(), 1e-2);
+  EXPECT_GE(j["min_pbh_margin_best_units"].get<double>(), j["min_pbh_margin"].get<double>());
   double kmax = 0;
   for (const auto& k : j["K"][0]) kmax = std::max(kmax, std::abs(k.get<double>()));
   EXPECT_GT(kmax, 1e3);
+}
+
+// The "nearly uncontrollable" warning judges the PBH margin in the units that suit each mode
+// best: a small rig (QUBE-Servo 2: inertias ~1e-4 kg m^2, Gamma ~ 40 in N m) has plain margins
+// ~2e-4 from its units alone, yet a moderate LQR gain; the thesis's double keeps its warning.
+TEST(Linearize, SmallRigIsNotWarnedTheThesisDoubleIs) {
+  const auto qube = json_of("linearize '" + std::string(FURUTA_CLI_TEST_DIR) + "/qube_servo2.yaml' --json");
+  EXPECT_TRUE(qube["warnings"].empty()) << qube["warnings"].dump();
+  double plain = 1;
+  for (const auto& m : qube["pbh"]) {
+    plain = std::min(plain, m["margin"].get<double>());
+    EXPECT_GT(m["scaled_margin"].get<double>(), 1e-2);
+  }
+  EXPECT_LT(plain, 1e-3);  // what the unit-dependent margin said
+  const auto lqr = json_of("lqr '" + std::string(FURUTA_CLI_TEST_DIR) + "/qube_servo2.yaml' --q-diag 1,1,1,1 --json");
+  EXPECT_FALSE(lqr.contains("warning"));
+  double kmax = 0;
+  for (const auto& k : lqr["K"][0]) kmax = std::max(kmax, std::abs(k.get<double>()));
+  EXPECT_LT(kmax, 5.0);
+  const auto dbl = json_of("linearize '" + example("furuta_double") + "' --json");
+  ASSERT_EQ(dbl["warnings"].size(), 1u) << dbl["warnings"].dump();
+  EXPECT_NE(dbl["warnings"][0].get<std::string>().find("nearly uncontrollable"), std::string::npos);
+}
+
+TEST(Place, WarnsOfUnstableAndRepeatedPoles) {
+  const std::string spec = example("furuta_single");
+  const auto ok = json_of("place '" + spec + "' --poles 0.9+0.1j,0.9-0.1j,0.8,0.85 --json");
+  EXPECT_TRUE(ok["warnings"].empty()) << ok["warnings"].dump();
+  const auto unstable = json_of("place '" + spec + "' --poles 1.2,0.9,0.8,0.85 --json");
+  ASSERT_EQ(unstable["warnings"].size(), 1u) << unstable["warnings"].dump();
+  EXPECT_NE(unstable["warnings"][0].get<std::string>().find("not inside the unit circle"), std::string::npos);
+  const auto repeated = json_of("place '" + spec + "' --poles 0.9,0.9,0.8,0.85 --json");
+  bool said = false;
+  for (const auto& w : repeated["warnings"]) said |= w.get<std::string>().find("repeated") != std::string::npos;
+  EXPECT_TRUE(said) << repeated["warnings"].dump();
+  const CliRun text = furuta("place '" + spec + "' --poles 1,0.9,0.8,0.85");
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("warning: pole 1 is not inside the unit circle"), std::string::npos) << text.out;
 }
 
 TEST(Place, ClosedLoopHasTheRequestedPoles) {

@@ -52,6 +52,26 @@ TEST(Simulate, SwingUpSummaryGivesCatchTimeSwingsTorqueAndOutcome) {
   EXPECT_EQ(furuta("simulate '" + example("furuta_single") + "' --scenario swingup --integrator rk4").exit_code, 2);
 }
 
+// A sensor option applies to every run of the swing-up (ideal and noisy Åström–Furuta, the
+// thesis's law), never to one of them; runs it makes identical are one.
+TEST(Simulate, SwingUpSensorOptionsApplyToEveryRun) {
+  const std::string single = "'" + example("furuta_single") + "' --scenario swingup --json --integrator erk --duration 4";
+  const auto counts = nlohmann::json::parse(furuta("simulate " + single + " --counts-per-rev 1024").out);
+  ASSERT_EQ(counts["runs"].size(), 3u);
+  for (const auto& run : counts["runs"]) EXPECT_EQ(run["counts_per_rev"], 1024) << run["label"];
+  EXPECT_EQ(counts["runs"][1]["sensor_noise"], 0.001);  // the noisy run keeps its own noise
+  EXPECT_EQ(counts["runs"][0]["sensor_noise"], 0.0);
+  const auto all = nlohmann::json::parse(
+      furuta("simulate " + single + " --counts-per-rev 512 --sensor-noise 0.002 --actuator-noise 0.01").out);
+  ASSERT_EQ(all["runs"].size(), 2u);  // the ideal and the noisy Åström–Furuta run are the same run
+  for (const auto& run : all["runs"]) {
+    EXPECT_EQ(run["counts_per_rev"], 512) << run["label"];
+    EXPECT_EQ(run["sensor_noise"], 0.002) << run["label"];
+    EXPECT_EQ(run["actuator_noise"], 0.01) << run["label"];
+    EXPECT_NE(run["label"].get<std::string>().find("512 counts"), std::string::npos) << run["label"];
+  }
+}
+
 TEST(Simulate, SeededRunsAreReproducible) {
   const auto dir = fresh_dir("simulate_seed");
   auto run = [&](const std::string& name, int seed) {

@@ -1,9 +1,11 @@
 // The swing-up scenario (thesis §2.4, figs. 33–35): from hanging at rest, energy swing-up,
 // the catch into LQR + EKF balance, held. Runs: the Åström–Furuta law with ideal sensors;
-// the same with 512-count encoders and noise (σ_v = 0.001 rad, σ_w = 0.01 N·m, or the
-// options'); the thesis's torque law with ideal sensors.
+// the same with 512-count encoders and noise (σ_v = 0.001 rad, σ_w = 0.01 N·m); the
+// thesis's torque law with ideal sensors. A sensor option (σ_v, σ_w, counts) replaces the
+// setting of every run.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "furuta/firmware/conventions.hpp"
 #include "furuta/runtime/control/supervisor.hpp"
@@ -66,22 +68,36 @@ ScenarioResult swing_up_scenario(const Setup& s) {
   hanging[firmware::kLinkAngle] = M_PI;
   const Eigen::VectorXd x0 = s.x0(hanging);
 
+  // The runs differ in the law and the sensors. A sensor setting the user gave
+  // (options: σ_v, σ_w, counts) applies to every run; runs it makes identical are one.
   struct Case {
-    std::string label;
+    std::string law_name;
     SwingUpConfig law;
     double sv, sw;
     long counts;
   };
-  const std::vector<Case> cases{
-      {"Astrom-Furuta, ideal sensors", SwingUpConfig::astrom(s.torque_limit), 0, 0, 0},
-      {"Astrom-Furuta, 512 counts + noise", SwingUpConfig::astrom(s.torque_limit),
-       s.options.sensor_noise.value_or(0.001), s.options.actuator_noise.value_or(0.01),
-       s.options.counts_per_rev.value_or(512)},
-      {"thesis law, ideal sensors", SwingUpConfig::thesis(s.torque_limit), 0, 0, 0},
+  const ScenarioOptions& o = s.options;
+  auto ideal = [&](const std::string& name, const SwingUpConfig& law) {
+    return Case{name, law, o.sensor_noise.value_or(0), o.actuator_noise.value_or(0), o.counts_per_rev.value_or(0)};
+  };
+  std::vector<Case> cases{
+      ideal("Astrom-Furuta", SwingUpConfig::astrom(s.torque_limit)),
+      {"Astrom-Furuta", SwingUpConfig::astrom(s.torque_limit), o.sensor_noise.value_or(0.001),
+       o.actuator_noise.value_or(0.01), o.counts_per_rev.value_or(512)},
+      ideal("thesis law", SwingUpConfig::thesis(s.torque_limit)),
+  };
+  if (cases[0].sv == cases[1].sv && cases[0].sw == cases[1].sw && cases[0].counts == cases[1].counts)
+    cases.erase(cases.begin() + 1);
+  auto label = [](const Case& c) {
+    if (c.sv == 0 && c.sw == 0 && c.counts == 0) return c.law_name + ", ideal sensors";
+    std::string l = c.law_name + ", " + (c.counts > 0 ? std::to_string(c.counts) + " counts" : "ideal encoders");
+    char buf[96];
+    std::snprintf(buf, sizeof buf, ", sigma_v = %g rad, sigma_w = %g N m", c.sv, c.sw);
+    return l + buf;
   };
   const SummaryOptions summary = upright_summary(s);  // settling and "up" replaced below
   for (const Case& c : cases) {
-    RunSpec run{c.label, &s.model, c.sv, c.sw, c.counts, x0, s.duration(10), summary, {},
+    RunSpec run{label(c), &s.model, c.sv, c.sw, c.counts, x0, s.duration(10), summary, {},
                 [&s, &c, &lqr, x0](const Plant& plant) -> std::unique_ptr<Controller> {
                   return std::make_unique<SwingUpSupervisor>(
                       SwingUpLaw(s.model, c.law), lqr.K, make_ekf(s, plant, c.sv, c.sw, x0));
