@@ -4,16 +4,22 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <exception>
 #include <functional>
+#include <limits>
 
 namespace furuta::detail {
 namespace {
 
 const char* const kFunctions[] = {"sin", "cos", "tan", "sqrt", "exp", "log"};
-constexpr int kMaxDepth = 200;             // nesting limit (parentheses, unary signs)
-constexpr long kMaxDecimalExponent = 400;  // 1e400 is already far beyond any physical value
-constexpr long kMaxPower = 1024;           // numeric exponents beyond this are refused
+
+// Saturating size arithmetic for the bounds below (a bound never wraps around).
+constexpr std::size_t kHuge = std::numeric_limits<std::size_t>::max() / 4;
+std::size_t sum(std::size_t a, std::size_t b) { return std::min(kHuge, a + b); }
+std::size_t times(std::size_t a, std::size_t b) {
+  return a == 0 || b == 0 ? 0 : a > kHuge / b ? kHuge : a * b;
+}
 
 bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
 bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
@@ -32,14 +38,34 @@ GiNaC::ex apply_function(const std::string& name, const GiNaC::ex& x) {
   return GiNaC::log(x);
 }
 
+// A parsed subexpression with bounds on what exact arithmetic on it can cost:
+//  - digits: an upper bound on the decimal digits (numerator + denominator) of any number in
+//    it or produced from it by GiNaC's automatic evaluation. Literals count their own; for
+//    + - * / the bounds add (p/q + r/s = (ps + rq)/(qs)); a power multiplies its base's bound
+//    by the exponent's magnitude rounded up.
+//  - degree: an upper bound on the total degree in the parameters after GiNaC merges powers
+//    ((x^a)^b = x^(ab), x^a x^b = x^(a+b)): a parameter 1, a number 0, + - the larger, * /
+//    the sum, a power the base's degree times the exponent's magnitude rounded up.
+struct Value {
+  GiNaC::ex ex;
+  std::size_t digits = 0;
+  std::size_t degree = 0;
+};
+
 class Parser {
  public:
   Parser(const std::string& text, const ExprSymbols& symbols) : s_(text), symbols_(symbols) {}
 
   ParsedExpr parse() {
+    if (s_.size() > kMaxExpressionLength) {
+      fail_at(kMaxExpressionLength,
+              "an expression of at most " + std::to_string(kMaxExpressionLength) +
+                  " characters (the limit on expression length)",
+              std::to_string(s_.size()) + " characters");
+    }
     skip_space();
     if (at_end()) fail("an expression", "nothing");
-    GiNaC::ex value = expr();
+    GiNaC::ex value = expr().ex;
     skip_space();
     if (!at_end()) {
       fail(s_[pos_] == ')' ? "the end of the expression (unbalanced ')')"
@@ -73,9 +99,24 @@ class Parser {
 
   // Runs a GiNaC operation; its exceptions (division by zero, log(0), ...) become errors at
   // the operator's position.
-  GiNaC::ex guarded(std::size_t at, const std::function<GiNaC::ex()>& op) const {
+  // The bounds of an operation's result are checked before GiNaC computes it.
+  Value guarded(std::size_t at, std::size_t digits, std::size_t degree,
+                const std::function<GiNaC::ex()>& op) const {
+    if (digits > kMaxNumberDigits) {
+      fail_at(at,
+              "numbers of at most " + std::to_string(kMaxNumberDigits) +
+                  " digits (the limit on exact numbers)",
+              "an operation whose result may have up to " +
+                  (digits >= kHuge ? std::string("more") : std::to_string(digits)) + " digits");
+    }
+    if (degree > static_cast<std::size_t>(kMaxPower)) {
+      fail_at(at,
+              "a power of the parameters of at most " + std::to_string(kMaxPower) +
+                  " in total (the limit on exponents, powers of powers multiplied)",
+              "a power of up to " + (degree >= kHuge ? std::string("more") : std::to_string(degree)));
+    }
     try {
-      return op();
+      return Value{op(), digits, degree};
     } catch (const std::exception& e) {
       fail_at(at, "an expression with a defined value", std::string("an undefined operation (") + e.what() + ")");
     }
@@ -83,50 +124,59 @@ class Parser {
 
   struct DepthGuard {
     explicit DepthGuard(Parser& p) : p_(p) {
-      if (++p_.depth_ > kMaxDepth) p_.fail("an expression nested less deeply", "too many nested levels");
+      if (++p_.depth_ > kMaxExpressionDepth) {
+        p_.fail("an expression nested at most " + std::to_string(kMaxExpressionDepth) +
+                    " levels deep (the limit on nesting: parentheses, function calls, signs, "
+                    "exponents)",
+                "a deeper level");
+      }
     }
     ~DepthGuard() { --p_.depth_; }
     Parser& p_;
   };
 
-  GiNaC::ex expr() {
-    GiNaC::ex value = term();
+  Value expr() {
+    Value value = term();
     for (;;) {
       skip_space();
       const char c = peek();
       if (c != '+' && c != '-') return value;
       const std::size_t at = pos_++;
-      GiNaC::ex rhs = term();
-      value = guarded(at, [&] { return c == '+' ? value + rhs : value - rhs; });
+      const Value rhs = term();
+      value = guarded(at, sum(sum(value.digits, rhs.digits), 1),
+                      std::max(value.degree, rhs.degree),
+                      [&] { return c == '+' ? value.ex + rhs.ex : value.ex - rhs.ex; });
     }
   }
 
-  GiNaC::ex term() {
-    GiNaC::ex value = unary();
+  Value term() {
+    Value value = unary();
     for (;;) {
       skip_space();
       const char c = peek();
       if ((c != '*' && c != '/') || (c == '*' && peek(1) == '*')) return value;
       const std::size_t at = pos_++;
-      GiNaC::ex rhs = unary();
-      value = guarded(at, [&] { return c == '*' ? value * rhs : value / rhs; });
+      const Value rhs = unary();
+      value = guarded(at, sum(value.digits, rhs.digits), sum(value.degree, rhs.degree),
+                      [&] { return c == '*' ? value.ex * rhs.ex : value.ex / rhs.ex; });
     }
   }
 
-  GiNaC::ex unary() {
+  Value unary() {
     DepthGuard guard(*this);
     skip_space();
     const char c = peek();
     if (c == '-' || c == '+') {
       const std::size_t at = pos_++;
-      GiNaC::ex operand = unary();
-      return c == '-' ? guarded(at, [&] { return -operand; }) : operand;
+      const Value operand = unary();
+      return c == '-' ? guarded(at, operand.digits, operand.degree, [&] { return -operand.ex; })
+                      : operand;
     }
     return power();
   }
 
-  GiNaC::ex power() {
-    GiNaC::ex base = postfix();
+  Value power() {
+    const Value base = postfix();
     skip_space();
     std::size_t width = peek() == '^' ? 1 : (peek() == '*' && peek(1) == '*') ? 2 : 0;
     if (width == 0) return base;
@@ -134,7 +184,8 @@ class Parser {
     pos_ += width;
     skip_space();
     const std::size_t exponent_at = pos_;
-    GiNaC::ex exponent = unary();  // right-associative, allows 2^-1
+    const Value parsed_exponent = unary();  // right-associative, allows 2^-1
+    const GiNaC::ex& exponent = parsed_exponent.ex;
     // Generated code raises to constant powers only (pow(x, c)): an exponent must not
     // depend on a parameter.
     if (!GiNaC::is_a<GiNaC::numeric>(exponent.evalf())) {
@@ -147,17 +198,27 @@ class Parser {
       fail_at(at, "an exponent of at most " + std::to_string(kMaxPower) + " in magnitude",
               "a larger exponent");
     }
-    return guarded(at, [&] { return GiNaC::pow(base, exponent); });
+    // |exponent| rounded up multiplies the bounds (a symbolic exponent such as sqrt(2) stays
+    // unevaluated: its own digits add).
+    std::size_t factor = 1;
+    std::size_t digits = sum(base.digits, parsed_exponent.digits);
+    if (GiNaC::is_a<GiNaC::numeric>(exponent)) {
+      const double magnitude = std::abs(GiNaC::ex_to<GiNaC::numeric>(exponent).to_double());
+      factor = static_cast<std::size_t>(std::ceil(magnitude));
+      digits = times(base.digits, factor);
+    }
+    return guarded(at, digits, times(base.degree, factor),
+                   [&] { return GiNaC::pow(base.ex, exponent); });
   }
 
-  GiNaC::ex postfix() {
+  Value postfix() {
     skip_space();
     if (at_end()) fail("a number, a parameter or '('", "the end of the expression");
     const char c = peek();
     if (is_digit(c) || (c == '.' && is_digit(peek(1)))) return with_unit(number());
     if (c == '(') {
       ++pos_;
-      GiNaC::ex inner = expr();
+      const Value inner = expr();
       skip_space();
       if (peek() != ')') fail("')'", describe_here());
       ++pos_;
@@ -168,8 +229,18 @@ class Parser {
   }
 
   // An exact rational from the decimal literal at pos_.
-  GiNaC::ex number() {
+  Value number() {
     const std::size_t start = pos_;
+    // Count the digits before reading them (the mantissa is built digit by digit).
+    std::size_t digits = 0;
+    for (std::size_t k = start; k < s_.size() && (is_digit(s_[k]) || s_[k] == '.'); ++k)
+      if (is_digit(s_[k])) ++digits;
+    if (digits > kMaxLiteralDigits) {
+      fail_at(start,
+              "a number of at most " + std::to_string(kMaxLiteralDigits) +
+                  " digits (the limit on literals)",
+              "a number of " + std::to_string(digits) + " digits");
+    }
     GiNaC::numeric mantissa = 0;
     long scale = 0;  // value = mantissa * 10^(exponent - scale)
     while (is_digit(peek())) mantissa = mantissa * 10 + (s_[pos_++] - '0');
@@ -200,11 +271,13 @@ class Parser {
     }
     const long power10 = exponent - scale;
     const GiNaC::numeric ten(10);
-    return power10 >= 0 ? mantissa * ten.power(power10) : mantissa / ten.power(-power10);
+    const GiNaC::numeric value =
+        power10 >= 0 ? mantissa * ten.power(power10) : mantissa / ten.power(-power10);
+    return Value{value, number_digits(value), 0};
   }
 
   // An optional angle unit after a number or a parenthesised group.
-  GiNaC::ex with_unit(const GiNaC::ex& value) {
+  Value with_unit(const Value& value) {
     const std::size_t save = pos_;
     skip_space();
     if (!is_ident_start(peek())) {
@@ -215,7 +288,7 @@ class Parser {
     const std::string unit = read_ident_at(at);
     if (unit == "deg") {
       pos_ += unit.size();
-      return value * GiNaC::Pi / 180;
+      return Value{value.ex * GiNaC::Pi / 180, sum(value.digits, 3), value.degree};
     }
     if (unit == "rad") {
       pos_ += unit.size();
@@ -228,7 +301,7 @@ class Parser {
     fail_at(at, "an angle unit (deg or rad)", "'" + unit + "'");
   }
 
-  GiNaC::ex name() {
+  Value name() {
     const std::size_t at = pos_;
     const std::string id = read_ident_at(at);
     pos_ += id.size();
@@ -236,20 +309,21 @@ class Parser {
       skip_space();
       if (peek() != '(') fail("'(' after the function " + id, describe_here());
       ++pos_;
-      GiNaC::ex arg = expr();
+      const Value arg = expr();
       skip_space();
       if (peek() != ')') fail("')' closing " + id + "(", describe_here());
       ++pos_;
-      return guarded(at, [&] { return apply_function(id, arg); });
+      // sqrt is a power 1/2; the others evaluate exactly only at trivial points (exp(0) = 1).
+      return guarded(at, arg.digits, arg.degree, [&] { return apply_function(id, arg.ex); });
     }
-    if (id == "pi") return GiNaC::Pi;
+    if (id == "pi") return Value{GiNaC::Pi, 0, 0};
     if (id == "deg" || id == "rad") {
       fail_at(at, "a number before the unit " + id + " (e.g. 90" + id + ")", "'" + id + "' alone");
     }
     auto it = symbols_.table.find(id);
     if (it == symbols_.table.end()) fail_at(at, expected_parameter(id), "unknown symbol '" + id + "'");
     used_.insert(id);
-    return it->second;
+    return Value{it->second, 0, 1};
   }
 
   std::string expected_parameter(const std::string& id) const {
@@ -273,6 +347,16 @@ class Parser {
 };
 
 }  // namespace
+
+std::size_t number_digits(const GiNaC::numeric& x) {
+  if (!x.is_rational()) return x.is_real() ? 20 : 40;
+  // Bits to decimal digits: log10(2) < 0.30103; one more digit for each of the two parts.
+  const auto decimal = [](const GiNaC::numeric& n) {
+    const long bits = n.is_zero() ? 0 : n.int_length();
+    return static_cast<std::size_t>(static_cast<double>(bits) * 0.30103) + 1;
+  };
+  return decimal(x.numer()) + decimal(x.denom());
+}
 
 ParsedExpr parse_expression(const std::string& text, const ExprSymbols& symbols) {
   return Parser(text, symbols).parse();
@@ -303,11 +387,39 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+namespace {
+
+// The Levenshtein distance when it is at most `limit`, else limit + 1. Only the diagonal band
+// |i - j| <= limit of the table is computed: O((limit + 1) · |a|) time, O(|b|) memory.
+std::size_t bounded_edit_distance(const std::string& a, const std::string& b, std::size_t limit) {
+  const std::size_t out = limit + 1;
+  if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > limit) return out;
+  std::vector<std::size_t> prev(b.size() + 2, out), cur(b.size() + 2, out);
+  for (std::size_t j = 0; j <= std::min(b.size(), limit); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    const std::size_t lo = i > limit ? i - limit : 0;
+    const std::size_t hi = std::min(b.size(), i + limit);
+    if (lo == 0) cur[0] = std::min(i, out);
+    else cur[lo - 1] = out;
+    for (std::size_t j = std::max<std::size_t>(lo, 1); j <= hi; ++j) {
+      const std::size_t substitute = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, substitute, out});
+    }
+    cur[hi + 1] = out;  // read as prev[hi + 1] by the next row
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+}  // namespace
+
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = 0;
   for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(word, c);
+    // Only distances up to 2 can be suggested: the banded distance gives them exactly (and
+    // 3 for anything farther) in time linear in the word's length.
+    const std::size_t d = bounded_edit_distance(word, c, 2);
     if (best.empty() || d < best_distance) {
       best = c;
       best_distance = d;

@@ -10,6 +10,12 @@
 //   unit    := 'deg' | 'rad'          (after a number or a parenthesised group, spaces allowed)
 // Numbers (123, 0.03757, 1e-6, .5) become exact rationals; deg multiplies by Pi/180.
 // Functions: sin cos tan sqrt exp log; constant: pi. Other names must be parameters.
+//
+// Cost: an expression is read in one pass, each character once; the recursion is at most
+// kMaxExpressionDepth levels deep. Exact arithmetic on numbers is bounded by kMaxNumberDigits:
+// every operation carries an upper bound on the decimal digits (numerator and denominator
+// together) of the numbers it can produce, and an operation whose bound passes the limit is
+// refused before GiNaC computes it (docs/spec-format.md, "Limits").
 #pragma once
 
 #include <ginac/ginac.h>
@@ -21,6 +27,26 @@
 #include <vector>
 
 namespace furuta::detail {
+
+/// The longest expression text, in characters (the examples' longest is under 20).
+inline constexpr std::size_t kMaxExpressionLength = 1000;
+/// The deepest nesting: each '(' , function call, unary sign and exponent opens a level.
+inline constexpr int kMaxExpressionDepth = 100;
+/// The most digits a number literal may have before its exponent (123.456 has 6).
+inline constexpr std::size_t kMaxLiteralDigits = 100;
+/// The largest decimal exponent of a literal in magnitude (1e400; a double ends near 1e308).
+inline constexpr long kMaxDecimalExponent = 400;
+/// The largest numeric exponent of a power in magnitude, including powers of powers
+/// ((x^2)^1000 is x^2000).
+inline constexpr long kMaxPower = 1024;
+/// The most decimal digits (numerator and denominator together) of an exact number that an
+/// expression may produce, including intermediate results (10^1000 has 1001, 0.03757^1024
+/// about 10,240).
+inline constexpr std::size_t kMaxNumberDigits = 30000;
+
+/// Upper bound on the decimal digits of an exact number: those of its numerator plus those
+/// of its denominator (a floating-point number counts as 20). Linear in the number's size.
+std::size_t number_digits(const GiNaC::numeric& x);
 
 /// A syntax or symbol error at a byte offset of the expression text.
 struct ExprError {
