@@ -5,8 +5,9 @@
 #include "furuta/modeler/cpp_names.hpp"
 
 #include <algorithm>
-#include <functional>
+#include <iterator>
 #include <map>
+#include <utility>
 
 namespace furuta::detail {
 namespace {
@@ -27,6 +28,12 @@ void SpecBuilder::read_parameters(const YamlMap& root) {
   const YamlEntry* entry = root.find("parameters");
   if (entry == nullptr || entry->value.IsNull()) return;
   const YamlMap params(ctx, *entry, "parameters", {}, "the parameters mapping (NAME: value)");
+  if (params.entries().size() > kMaxParameters) {
+    ctx.fail(entry->key_at, "parameters",
+             "at most " + std::to_string(kMaxParameters) +
+                 " parameters (the limit on the number of parameters)",
+             std::to_string(params.entries().size()) + " parameters");
+  }
 
   // Declare every name first: values may refer to parameters defined further down.
   for (const YamlEntry& e : params.entries()) {
@@ -107,35 +114,47 @@ void SpecBuilder::check_parameter_cycles() const {
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < n; ++i) index[spec.parameters[i].name] = i;
 
-  // Depth-first search; a grey node met again closes a cycle, reported from the earliest
-  // parameter of the file on it.
+  // Depth-first search from each parameter in file order, with an explicit stack (a chain of
+  // n parameters is n levels deep): O(n + uses) steps. A grey node met again closes a cycle,
+  // reported from the earliest parameter of the file on it.
   enum class Mark { kWhite, kGrey, kBlack };
   std::vector<Mark> mark(n, Mark::kWhite);
-  std::vector<std::size_t> stack;
-  std::function<void(std::size_t)> visit = [&](std::size_t i) {
-    mark[i] = Mark::kGrey;
-    stack.push_back(i);
-    for (const std::string& used : parameter_uses[i]) {
-      const std::size_t j = index.at(used);
+  std::vector<std::size_t> path;  // the grey nodes, root first
+  using UseIterator = std::set<std::string>::const_iterator;
+  std::vector<std::pair<std::size_t, UseIterator>> frames;  // node, its next use to follow
+  for (std::size_t root = 0; root < n; ++root) {
+    if (mark[root] != Mark::kWhite) continue;
+    mark[root] = Mark::kGrey;
+    path.push_back(root);
+    frames.emplace_back(root, parameter_uses[root].begin());
+    while (!frames.empty()) {
+      auto& [i, next] = frames.back();
+      if (next == parameter_uses[i].end()) {
+        mark[i] = Mark::kBlack;
+        path.pop_back();
+        frames.pop_back();
+        continue;
+      }
+      const std::size_t j = index.at(*next++);
       if (mark[j] == Mark::kGrey) {
-        auto from = std::find(stack.begin(), stack.end(), j);
-        std::vector<std::size_t> cycle(from, stack.end());
+        const auto from = std::find(path.begin(), path.end(), j);
+        std::vector<std::size_t> cycle(from, path.end());
         const std::size_t first = *std::min_element(cycle.begin(), cycle.end());
         std::rotate(cycle.begin(), std::find(cycle.begin(), cycle.end(), first), cycle.end());
-        std::string path;
-        for (std::size_t k : cycle) path += spec.parameters[k].name + " -> ";
-        path += spec.parameters[first].name;
+        std::string text;
+        for (std::size_t k : cycle) text += spec.parameters[k].name + " -> ";
+        text += spec.parameters[first].name;
         const Parameter& p = spec.parameters[first];
         throw SpecError(p.value.where, p.value.key,
-                        "a value that does not depend on itself", "the dependency cycle " + path);
+                        "a value that does not depend on itself", "the dependency cycle " + text);
       }
-      if (mark[j] == Mark::kWhite) visit(j);
+      if (mark[j] == Mark::kWhite) {
+        mark[j] = Mark::kGrey;
+        path.push_back(j);
+        frames.emplace_back(j, parameter_uses[j].begin());  // invalidates i, next
+      }
     }
-    stack.pop_back();
-    mark[i] = Mark::kBlack;
-  };
-  for (std::size_t i = 0; i < n; ++i)
-    if (mark[i] == Mark::kWhite) visit(i);
+  }
 }
 
 void SpecBuilder::check_parameter_name(const std::string& row_name, std::size_t row) const {

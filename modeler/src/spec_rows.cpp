@@ -21,6 +21,11 @@ void SpecBuilder::read_rows(const YamlMap& root) {
   dh_key_at = table.key_at;
   require_list(ctx, table.value, "dh", "DH rows ({name: ..., type: ..., a: ..., ...})",
                table.value_at, false);
+  if (table.value.size() > kMaxDhRows) {
+    ctx.fail(table.key_at, "dh",
+             "at most " + std::to_string(kMaxDhRows) + " DH rows (the limit on the chain's length)",
+             std::to_string(table.value.size()) + " rows");
+  }
 
   for (std::size_t i = 0; i < table.value.size(); ++i) {
     const YAML::Node node = table.value[i];

@@ -81,10 +81,10 @@ void YamlMap::read(const YAML::Node& node, const SourceLocation& value_at,
     const bool empty = !entry.value.IsDefined() || entry.value.IsNull();
     if (entry.value_at.line == 0 || (empty && entry.value_at.line != entry.key_at.line))
       entry.value_at = entry.key_at;
-    if (find(entry.name) != nullptr) {
+    if (const YamlEntry* first = find(entry.name)) {
       ctx.fail(entry.key_at, path(entry.name), "each key once in " + what,
                "a second '" + entry.name + "' (first at line " +
-                   std::to_string(find(entry.name)->key_at.line) + ")");
+                   std::to_string(first->key_at.line) + ")");
     }
     if (!allowed.empty() &&
         std::find(allowed.begin(), allowed.end(), entry.name) == allowed.end()) {
@@ -94,14 +94,14 @@ void YamlMap::read(const YAML::Node& node, const SourceLocation& value_at,
       ctx.fail(entry.key_at, path(entry.name), expected,
                "unknown key '" + entry.name + "' in " + what);
     }
+    index_.emplace(entry.name, entries_.size());
     entries_.push_back(std::move(entry));
   }
 }
 
 const YamlEntry* YamlMap::find(const std::string& key) const {
-  for (const auto& e : entries_)
-    if (e.name == key) return &e;
-  return nullptr;
+  const auto it = index_.find(key);
+  return it == index_.end() ? nullptr : &entries_[it->second];
 }
 
 const YamlEntry& YamlMap::require(const std::string& key, const std::string& what) const {

@@ -151,13 +151,18 @@ struct ModelSpec {
   /// Numeric values of all parameters (derived ones evaluated), for GiNaC subs. Each value
   /// is a GiNaC::numeric: an exact rational when the value is rational (I1 = 3/200),
   /// otherwise a float (a value such as 90deg or sqrt(2)).
+  /// Derived parameters are evaluated in dependency order (Kahn's algorithm over the
+  /// parameters each one uses, ties to the earlier in the file): O(n log n + total expression
+  /// size) for n parameters. Before a value is computed, a bound on the digits of its exact
+  /// numbers is checked against detail::kMaxNumberDigits (SpecError at the parameter).
   GiNaC::exmap parameter_values() const;
   /// Evaluate an expression of parameters to a double (throws SpecError if not numeric).
   double evaluate(const SpecExpr& e) const;
 };
 
 /// Evaluates `e` with the values of parameter_values() (computed once for many expressions) to
-/// a finite real double; SpecError at the expression's place otherwise.
+/// a finite real double; SpecError at the expression's place otherwise, also when the exact
+/// numbers of the substituted expression could pass detail::kMaxNumberDigits (checked first).
 double evaluate_with(const SpecExpr& e, const GiNaC::exmap& values);
 
 /// One --set override: NAME=VALUE, VALUE an expression (may use other parameters).
@@ -169,8 +174,19 @@ struct Override {
 /// Parses "NAME=VALUE"; throws SpecError (file "--set") when malformed.
 Override parse_override(const std::string& text);
 
+// Limits on a spec, each checked before the work it bounds; a spec past one is a SpecError
+// naming the limit (docs/spec-format.md, "Limits"; the expression limits are in
+// expression_parser.hpp).
+
 /// The largest spec file load_spec reads, bytes (the shipped examples are under 4 KiB).
 inline constexpr std::size_t kMaxSpecBytes = 1 << 20;
+/// The most entries of `parameters` (the examples have 12 to 22; a generated n-link spec has
+/// 4 + 6 n).
+inline constexpr std::size_t kMaxParameters = 1000;
+/// The most rows of the `dh` table, revolute and fixed: the arm, the pivot row and 12 links,
+/// the longest chain make_n_link_spec writes. The derivation's cost grows steeply with the
+/// chain (docs/spec-format.md, "Limits", gives measured times).
+inline constexpr std::size_t kMaxDhRows = 14;
 
 /// Reads and validates a spec file. Throws SpecError on any problem (file, line, column,
 /// key, expected vs found), std::runtime_error if the file cannot be read, is a directory or

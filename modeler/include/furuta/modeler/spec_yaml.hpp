@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -51,6 +52,7 @@ struct YamlEntry {
 
 /// A mapping node whose keys have been checked: it must be a mapping, keys are scalars,
 /// unique and (unless `allowed` is empty) among `allowed`, with a "did you mean" for typos.
+/// Reading is linear in the number of keys (a hash index finds duplicates and keys).
 class YamlMap {
  public:
   /// The value of `entry` (a `key: {...}` pair). `path` is the mapping's key path
@@ -71,7 +73,7 @@ class YamlMap {
   const SourceLocation& where() const { return where_; }
   const std::vector<YamlEntry>& entries() const { return entries_; }
 
-  /// The entry, or nullptr when absent.
+  /// The entry, or nullptr when absent (expected constant time).
   const YamlEntry* find(const std::string& key) const;
   /// The entry; a SpecError "missing key" when absent. `what` describes the value.
   const YamlEntry& require(const std::string& key, const std::string& what) const;
@@ -89,6 +91,7 @@ class YamlMap {
   std::string path_;
   SourceLocation where_;
   std::vector<YamlEntry> entries_;
+  std::unordered_map<std::string, std::size_t> index_;  ///< name -> position in entries_
 };
 
 /// The node must be a non-empty list; `what` describes the items ("DH rows").
