@@ -5,6 +5,7 @@
 
 #include "furuta/modeler/cpp_names.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 namespace furuta {
@@ -17,6 +18,12 @@ const std::vector<std::string> kTopLevelKeys = {
 YAML::Node load_yaml(const std::string& text, const std::string& filename) {
   try {
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own bound on the nesting of collections, which its parser recurses over.
+    throw SpecError(SourceLocation{filename, e.mark.line + 1, e.mark.column + 1}, "yaml",
+                    "YAML collections nested less than " + std::to_string(e.depth()) +
+                        " levels deep (the YAML reader's limit)",
+                    "a deeper nesting");
   } catch (const YAML::ParserException& e) {
     throw SpecError(SourceLocation{filename, e.mark.line + 1, e.mark.column + 1}, "yaml",
                     "valid YAML", "a syntax error (" + e.msg + ")");

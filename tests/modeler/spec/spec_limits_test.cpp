@@ -236,11 +236,12 @@ TEST(SpecLimits, SuggestionsAgreeWithTheFullEditDistance) {
 
 // --- recursion -------------------------------------------------------------------------------
 
-// Runs `body` on a thread with a small stack (256 KiB, a quarter of `ulimit -s 1024`).
-void on_small_stack(const std::function<void()>& body) {
+// Runs `body` on a thread with a small stack (by default 256 KiB, a quarter of
+// `ulimit -s 1024`).
+void on_small_stack(const std::function<void()>& body, std::size_t bytes = 256 * 1024) {
   pthread_attr_t attr;
   ASSERT_EQ(pthread_attr_init(&attr), 0);
-  ASSERT_EQ(pthread_attr_setstacksize(&attr, 256 * 1024), 0);
+  ASSERT_EQ(pthread_attr_setstacksize(&attr, bytes), 0);
   pthread_t thread;
   auto run = [](void* arg) -> void* {
     try {
@@ -290,6 +291,23 @@ TEST(SpecLimits, NestingStopsAtTheDepthLimitOnASmallStack) {
     EXPECT_SPEC_ERROR(error_of(spec_with({"x: \"" + nested(100000, "(", "2", ")") + "\""})), 4, 1007,
                       "parameters.x", "the limit on expression length", "200001 characters");
   });
+}
+
+// The YAML reader recurses over nested collections up to a depth of its own (500 in
+// yaml-cpp 0.7): deeper nesting is a spec error, also on a 1 MiB stack.
+TEST(SpecLimits, DeepYamlNesting) {
+  std::string maps;
+  for (int k = 0; k < 100000; ++k) maps += "{a: ";
+  maps += "1" + std::string(100000, '}');
+  on_small_stack(
+      [&] {
+        for (const std::string& value : {std::string(600, '[') + std::string(600, ']'), maps}) {
+          const SpecError e = error_of(spec_with({"x: " + value}));
+          EXPECT_EQ(e.key(), "yaml") << e.what();
+          EXPECT_TRUE(contains(e.expected(), "the YAML reader's limit")) << e.what();
+        }
+      },
+      1024 * 1024);
 }
 
 }  // namespace
