@@ -181,7 +181,7 @@ Override parse_override(const std::string& text);
 /// The largest spec file load_spec reads, bytes (the shipped examples are under 4 KiB).
 inline constexpr std::size_t kMaxSpecBytes = 1 << 20;
 /// The most entries of `parameters` (the examples have 12 to 22; a generated n-link spec has
-/// 4 + 6 n).
+/// 6 + 5 n, 66 for 12 links).
 inline constexpr std::size_t kMaxParameters = 1000;
 /// The most rows of the `dh` table, revolute and fixed: the arm, the pivot row and 12 links,
 /// the longest chain make_n_link_spec writes. The derivation's cost grows steeply with the
