@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "furuta/modeler/spec.hpp"
+#include "furuta/runtime/control/controllability.hpp"
 #include "furuta/tools/plant_from_spec.hpp"
 #include "furuta/runtime/model/generated_model.hpp"
 #include "furuta_double.hpp"
@@ -165,7 +166,7 @@ TEST(Scenarios, ThesisDoublePendulumIsNearlyUncontrollableAndSaidSo) {
   const GeneratedModel<furuta_double::Model> thesis;
   const PlantSpec spec = plant_of("furuta_double");
   const ScenarioResult r = run_scenario("double-lqr-ekf", thesis, spec);
-  EXPECT_LT(r.figures.at("min_pbh_margin"), 1e-3);
+  EXPECT_LT(r.figures.at("min_pbh_margin_best_units"), kNearlyUncontrollableMargin);
   bool said = false;
   for (const std::string& n : r.notes) said = said || n.find("nearly uncontrollable") != std::string::npos;
   EXPECT_TRUE(said);
@@ -174,7 +175,7 @@ TEST(Scenarios, ThesisDoublePendulumIsNearlyUncontrollableAndSaidSo) {
   p.b2 = p.b3 = 0.001;
   const GeneratedModel<furuta_double::Model> low_friction(p);
   const ScenarioResult ok = run_scenario("double-lqr-ekf", low_friction, spec);
-  EXPECT_GT(ok.figures.at("min_pbh_margin"), 1e-3);
+  EXPECT_GT(ok.figures.at("min_pbh_margin_best_units"), kNearlyUncontrollableMargin);
   for (const ScenarioRun& run : ok.runs) {
     EXPECT_TRUE(run.summary.stayed_up) << run.label;
     EXPECT_LE(max_applied(run), 5.0 + 1e-12);

@@ -286,7 +286,7 @@ ScenarioResult run_scenario(const std::string& name, const DynamicsModel& model,
     // Say so when the design is near the edge of controllability (the thesis's double).
     double margin = 1;
     for (const PbhMode& m : pbh_controllability_in_best_units(s.disc.Phi, s.disc.Gamma)) margin = std::min(margin, m.scaled_margin);
-    r.figures["min_pbh_margin"] = margin;
+    r.figures["min_pbh_margin_best_units"] = margin;
     if (margin < kNearlyUncontrollableMargin)
       r.notes.push_back("a mode about upright is nearly uncontrollable (PBH margin " + fmt(margin) + " in the best units" +
                         "): LQR gains are very large, the torque saturates and noise is amplified");
