@@ -17,7 +17,7 @@ furuta_add_model(fw_unit_float_model SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_
                  NAME fw_float_model FLOAT)
 
 set(libs furuta::firmware_controller furuta::furuta_single furuta::furuta_double furuta::runtime)
-foreach(name IN ITEMS matrix safety supervisor swingup)
+foreach(name IN ITEMS matrix safety supervisor swingup tracking)
   furuta_add_gtest(firmware_${name}_test SOURCES ${name}_test.cpp LIBS ${libs} fw_unit_float_model)
   target_compile_options(firmware_${name}_test PRIVATE -Werror)
 endforeach()
