@@ -24,6 +24,7 @@ find_package(fmt REQUIRED)                                  # libfmt-dev: format
 find_package(yaml-cpp REQUIRED)                             # libyaml-cpp-dev: spec files
 find_package(CLI11 REQUIRED)                                # libcli11-dev: command line
 find_package(nlohmann_json 3 REQUIRED)                      # nlohmann-json3-dev: JSON output
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)     # coinor-libipopt-dev: NLP solver (planning)
 
 set(FURUTA_WARNINGS -Wall -Wextra -Wpedantic)
 

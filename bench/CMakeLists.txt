@@ -30,9 +30,9 @@ endif()
 add_executable(furuta_benchmarks
   furuta_benchmarks.cpp bench_models.hpp bench_states.hpp
   finite_difference.cpp finite_difference.hpp
-  runtime_benchmarks.cpp)
+  runtime_benchmarks.cpp planning_benchmarks.cpp)
 target_link_libraries(furuta_benchmarks PRIVATE
-  benchmark::benchmark furuta::tools
+  benchmark::benchmark furuta::tools furuta::planning
   furuta::furuta_single furuta::furuta_double furuta::furuta_triple
   ${FURUTA_BENCH_BAKED_TARGETS} furuta_bench_sympy)
 target_compile_options(furuta_benchmarks PRIVATE ${FURUTA_WARNINGS})

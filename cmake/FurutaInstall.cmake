@@ -1,6 +1,6 @@
 # Install rules and the package config: after `cmake --install`, a project uses
 #   find_package(furuta REQUIRED)
-# and gets the targets furuta::runtime, furuta::modeler, furuta::tools, furuta::furuta_single,
+# and gets the targets furuta::runtime, furuta::planning, furuta::modeler, furuta::tools, furuta::furuta_single,
 # furuta::furuta_double, furuta::furuta_triple, the executable furuta::furuta and the
 # function furuta_add_model() — the same names as in this build tree, where they are aliases.
 include(CMakePackageConfigHelpers)
@@ -20,7 +20,7 @@ if(BUILD_SHARED_LIBS AND NOT APPLE AND NOT WIN32)
   set_property(TARGET furuta APPEND PROPERTY INSTALL_RPATH "$ORIGIN/${furuta_bin_to_lib}")
 endif()
 
-install(TARGETS furuta_runtime furuta_modeler furuta_tools ${FURUTA_SHIPPED_MODELS} furuta
+install(TARGETS furuta_runtime furuta_planning furuta_modeler furuta_tools ${FURUTA_SHIPPED_MODELS} furuta
   EXPORT furutaTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -45,12 +45,18 @@ install(EXPORT furutaTargets
 # A static library's PRIVATE dependencies appear in its exported link interface as
 # $<LINK_ONLY:...>, so the config must find them too; a shared one needs none of them.
 get_target_property(furuta_runtime_type furuta_runtime TYPE)
+get_target_property(furuta_planning_type furuta_planning TYPE)
 get_target_property(furuta_modeler_type furuta_modeler TYPE)
 get_target_property(furuta_tools_type furuta_tools TYPE)
 if(furuta_runtime_type STREQUAL "STATIC_LIBRARY")
   set(FURUTA_CONFIG_STATIC_RUNTIME ON)
 else()
   set(FURUTA_CONFIG_STATIC_RUNTIME OFF)
+endif()
+if(furuta_planning_type STREQUAL "STATIC_LIBRARY")
+  set(FURUTA_CONFIG_STATIC_PLANNING ON)
+else()
+  set(FURUTA_CONFIG_STATIC_PLANNING OFF)
 endif()
 if(furuta_modeler_type STREQUAL "STATIC_LIBRARY" OR furuta_tools_type STREQUAL "STATIC_LIBRARY")
   set(FURUTA_CONFIG_STATIC_MODELER ON)

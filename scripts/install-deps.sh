@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages furuta needs, if any is missing.
-#   build:      compiler, CMake, GiNaC, Eigen, SUNDIALS, fmt, yaml-cpp, CLI11, nlohmann-json
+#   build:      compiler, CMake, GiNaC, Eigen, SUNDIALS, fmt, yaml-cpp, CLI11, nlohmann-json, IPOPT
 #   tests:      GoogleTest; firmware tests: arm-none-eabi GCC + newlib, QEMU
 #   plots:      gnuplot;  benchmarks: Google Benchmark, valgrind, SymPy (baseline)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libginac-dev libeigen3-dev libsundials-dev libfmt-dev libyaml-cpp-dev libcli11-dev
-  nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev coinor-libipopt-dev libgtest-dev libbenchmark-dev
   gnuplot-nox
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   valgrind python3-sympy

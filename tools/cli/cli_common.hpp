@@ -71,5 +71,6 @@ void add_linearize_command(CLI::App& app);
 void add_lqr_command(CLI::App& app);
 void add_place_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
+void add_plan_command(CLI::App& app);
 
 }  // namespace furuta::cli

@@ -1,6 +1,7 @@
 # A project outside the furuta tree that uses an installed furuta: the runtime and a shipped
 # model (furuta_consumer), a model of its own generated at build time with furuta_add_model()
-# (my_pendulum), and the modeler as a library (furuta_consumer_modeler).
+# (my_pendulum), the modeler as a library (furuta_consumer_modeler), and trajectory
+# optimisation (furuta_consumer_planning: furuta::planning, IPOPT found by the package).
 cmake_minimum_required(VERSION 3.22)
 project(furuta_consumer LANGUAGES CXX)
 
@@ -21,3 +22,7 @@ target_link_libraries(furuta_consumer PRIVATE furuta::runtime furuta::furuta_sin
 # found for it.
 add_executable(furuta_consumer_modeler modeler_main.cpp)
 target_link_libraries(furuta_consumer_modeler PRIVATE furuta::tools furuta::furuta_single)
+
+# furuta::planning: collocation with IPOPT, which find_package(furuta) found for it.
+add_executable(furuta_consumer_planning planning_main.cpp)
+target_link_libraries(furuta_consumer_planning PRIVATE furuta::planning)
