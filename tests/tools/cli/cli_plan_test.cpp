@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "cli_test_util.hpp"
 
@@ -70,16 +72,26 @@ TEST(Plan, InfeasibleTorqueLimitFailsNamingTheBound) {
 
 TEST(Plan, BadOptionsExitWithCode2) {
   const std::string spec = "'" + example("furuta_double") + "'";
-  for (const std::string& args :
-       {spec + " --knots 2", spec + " --duration nan", spec + " --duration 0", spec + " --torque-limit -1",
-        spec + " --arm-limit 0", spec + " --from sideways", spec + " --to up-up-up", spec + " --from 1,2,3",
-        spec + " -o traj.txt", spec + " --set nosuch=1", std::string("/nonexistent.yaml")}) {
+  // Each bad input with what its message must name.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {spec + " --knots 2", "--knots"},
+      {spec + " --duration nan", "--duration"},
+      {spec + " --duration 0", "--duration"},
+      {spec + " --torque-limit -1", "--torque-limit"},
+      {spec + " --arm-limit 0", "--arm-limit"},
+      {spec + " --from sideways", "--from"},
+      {spec + " --to up-up-up", "--to"},
+      {spec + " --from 1,2,3", "--from"},
+      {spec + " -o traj.txt", "-o"},
+      {spec + " --set nosuch=1", "nosuch"},
+      {"/nonexistent.yaml", "nonexistent"},
+  };
+  for (const auto& [args, names] : cases) {
     const CliRun r = furuta("plan " + args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find("error"), std::string::npos) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(names), std::string::npos) << args << "\n" << r.err;
   }
   const CliRun r = furuta("plan " + spec + " --from sideways");
-  EXPECT_NE(r.err.find("--from"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("down-up"), std::string::npos) << r.err;  // names the accepted forms
 }
 
