@@ -537,7 +537,8 @@ PlanResult plan_trajectory(const DynamicsModel& model, const Eigen::VectorXd& x_
   app->Options()->SetNumericValue("bound_relax_factor", 0.0);
   const bool exact = o.hessian == PlanHessian::kFiniteDifference && !o.free_time;
   app->Options()->SetStringValue("hessian_approximation", exact ? "exact" : "limited-memory");
-  if (app->Initialize() != Ipopt::Solve_Succeeded)
+  // No options file: an ipopt.opt in the working directory must not change the plan.
+  if (app->Initialize(std::string()) != Ipopt::Solve_Succeeded)
     throw std::runtime_error("plan_trajectory: IPOPT could not be initialised");
 
   // The guesses.

@@ -85,6 +85,25 @@ TEST(Collocation, DoubleIntegratorMinimumEnergyIsTheClosedForm) {
   expect_bounds_and_ends(r, from, to, 1e300);
 }
 
+TEST(Collocation, AGivenInitialGuessIsResampledAndUsedFirst) {
+  // The 10-interval optimum as the guess of a 20-interval problem: converged from it (guess −1),
+  // to the same closed form.
+  DoubleIntegrator model;
+  PlanOptions o;
+  o.intervals = 10;
+  o.duration = 2.0;
+  const Eigen::Vector2d from(0, 0), to(1.5, 0);
+  PlanOptions o2 = o;
+  o2.intervals = 20;
+  o2.initial_guess = plan_trajectory(model, from, to, o).trajectory;
+  const PlanResult r = plan_trajectory(model, from, to, o2);
+  ASSERT_TRUE(r.converged) << r.status;
+  EXPECT_EQ(r.guess_used, -1);
+  EXPECT_EQ(r.guesses_tried, 1);
+  EXPECT_NEAR(r.objective, 12 * 1.5 * 1.5 / 8.0, 1e-9);
+  EXPECT_EQ(r.trajectory.x.size(), 21u);
+}
+
 TEST(Collocation, DoubleIntegratorTorqueBoundIsActive) {
   // |u| ≤ U with U below the unconstrained peak 6d/T² = 2.25: the optimum saturates at the ends.
   DoubleIntegrator model;

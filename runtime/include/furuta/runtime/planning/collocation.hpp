@@ -98,8 +98,8 @@ struct PlanResult {
 };
 
 /// Plans a trajectory from x_from to x_to (nx each) as described above.
-/// @throws std::invalid_argument for wrong sizes, N < 2, T ≤ 0, a limit ≤ 0, bad bounds on T,
-///         or x_from/x_to outside the torque-free arm bound (|θ1(T) − θ1(0)| > arm_limit).
+/// @throws std::invalid_argument for wrong sizes, non-finite states, N < 2, T ≤ 0, a limit
+///         ≤ 0, bad bounds on T, or x_to's arm angle farther than arm_limit from x_from's.
 /// @throws std::runtime_error if IPOPT cannot be set up.
 PlanResult plan_trajectory(const DynamicsModel& model, const Eigen::VectorXd& x_from,
                            const Eigen::VectorXd& x_to, const PlanOptions& options = {});
