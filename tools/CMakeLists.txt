@@ -10,7 +10,7 @@ target_include_directories(furuta_tools PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(furuta_tools PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(furuta_tools
-  PUBLIC furuta::modeler furuta::runtime
+  PUBLIC furuta::modeler furuta::runtime furuta::planning
   PRIVATE fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_options(furuta_tools PRIVATE ${FURUTA_WARNINGS})
 target_compile_definitions(furuta_tools PRIVATE FURUTA_CXX_COMPILER="${CMAKE_CXX_COMPILER}")

@@ -138,10 +138,14 @@ int run(const Options& o) {
               << (rj["settling_time"].is_null() ? std::string("not settled within the band")
                                                 : "settled in " + rj["settling_time"].dump() + " s")
               << ", max |u| " << rj["max_abs_u_applied"][0].get<double>() << " N m";
-    if (rj.contains("catch_time"))
-      std::cout << (rj["catch_time"].is_null() ? std::string(", never caught")
-                                               : ", caught at " + rj["catch_time"].dump() + " s after " +
-                                                     std::to_string(rj["swings"].get<int>()) + " swings");
+    if (rj.contains("catch_time")) {
+      if (rj["catch_time"].is_null())
+        std::cout << ", never caught";
+      else if (rj.contains("swings") && rj["swings"].is_number())
+        std::cout << ", caught at " << rj["catch_time"].dump() << " s after " << rj["swings"].get<int>() << " swings";
+      else
+        std::cout << ", caught at " << rj["catch_time"].dump() << " s";
+    }
     std::cout << "\n";
     if (rj.contains("stop_reason")) std::cout << "    stopped: " << rj["stop_reason"].get<std::string>() << "\n";
   }

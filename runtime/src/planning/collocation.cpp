@@ -96,6 +96,8 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
       lo[knot(0) * nz_ + i] = hi[knot(0) * nz_ + i] = x_from_[i];
       lo[knot(N_) * nz_ + i] = hi[knot(N_) * nz_ + i] = x_to_[i];
     }
+    if (o_.zero_final_input)
+      for (int j = 0; j < nu_; ++j) lo[knot(N_) * nz_ + nx_ + j] = hi[knot(N_) * nz_ + nx_ + j] = 0.0;
     if (free_) {
       lo[np_ * nz_] = o_.min_duration;
       hi[np_ * nz_] = o_.max_duration;

@@ -62,6 +62,7 @@ TEST(Collocation, DoubleIntegratorMinimumEnergyIsTheClosedForm) {
   DoubleIntegrator model;
   const double d = 1.5, T = 2.0;
   PlanOptions o;
+  o.zero_final_input = false;  // the closed form has u ≠ 0 at the end
   o.intervals = 10;
   o.duration = T;
   const Eigen::Vector2d from(0, 0), to(d, 0);
@@ -90,6 +91,7 @@ TEST(Collocation, AGivenInitialGuessIsResampledAndUsedFirst) {
   // to the same closed form.
   DoubleIntegrator model;
   PlanOptions o;
+  o.zero_final_input = false;  // the closed form has u ≠ 0 at the end
   o.intervals = 10;
   o.duration = 2.0;
   const Eigen::Vector2d from(0, 0), to(1.5, 0);
@@ -108,6 +110,7 @@ TEST(Collocation, DoubleIntegratorTorqueBoundIsActive) {
   // |u| ≤ U with U below the unconstrained peak 6d/T² = 2.25: the optimum saturates at the ends.
   DoubleIntegrator model;
   PlanOptions o;
+  o.zero_final_input = false;  // the closed form has u ≠ 0 at the end
   o.intervals = 40;
   o.duration = 2.0;
   o.torque_limit = 2.0;
@@ -122,6 +125,7 @@ TEST(Collocation, DoubleIntegratorInfeasibleTorqueIsDiagnosed) {
   // Rest to rest over d needs peak |u| ≥ 4d/T² (bang-bang): 1.5 for d = 1.5, T = 2.
   DoubleIntegrator model;
   PlanOptions o;
+  o.zero_final_input = false;  // the closed form has u ≠ 0 at the end
   o.intervals = 20;
   o.duration = 2.0;
   o.torque_limit = 1.0;
@@ -135,6 +139,7 @@ TEST(Collocation, FreeTimeWithTimeWeightMatchesTheClosedForm) {
   // J(T) = 12 d²/T³ + w T is least at T* = (36 d²/w)^(1/4).
   DoubleIntegrator model;
   PlanOptions o;
+  o.zero_final_input = false;  // the closed form has u ≠ 0 at the end
   o.intervals = 10;
   o.duration = 2.0;
   o.free_time = true;
@@ -178,6 +183,7 @@ TEST(Collocation, DiscretisationErrorIsFourthOrder) {
   double err[2];
   for (int i = 0; i < 2; ++i) {
     PlanOptions o;
+    o.zero_final_input = false;
     o.intervals = 10 << i;
     o.duration = 2.0;
     const PlanResult r = plan_trajectory(model, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), o);
@@ -220,6 +226,7 @@ TEST(Collocation, RejectsBadOptions) {
   DoubleIntegrator model;
   const Eigen::Vector2d a(0, 0), b(1, 0);
   PlanOptions o;
+  o.zero_final_input = false;  // the closed form has u ≠ 0 at the end
   o.intervals = 1;
   EXPECT_THROW(plan_trajectory(model, a, b, o), std::invalid_argument);
   o = PlanOptions();
@@ -255,6 +262,7 @@ TEST(Collocation, TriplePendulumSwingsUpFromHanging) {
   PlanOptions o;
   o.torque_limit = 5.0;
   o.duration = 2.5;
+  o.intervals = 140;  // the final input's zero (zero_final_input) wants a finer grid than the double
   const SwingUp s = swing_up<furuta_triple::Model>(o);
   double xmax = 0;
   for (const auto& x : s.r.trajectory.x) xmax = std::max(xmax, x.lpNorm<Eigen::Infinity>());

@@ -10,6 +10,8 @@
 #include "furuta/runtime/control/controllers.hpp"
 #include "furuta/runtime/control/linearize.hpp"
 #include "furuta/runtime/control/lqr.hpp"
+#include "furuta/runtime/control/trajectory_supervisor.hpp"
+#include "furuta/runtime/planning/collocation.hpp"
 #include "furuta/runtime/simulation/plant.hpp"
 #include "furuta/tools/studies/scenarios.hpp"
 #include "furuta/tools/studies/thesis_defaults.hpp"
@@ -81,6 +83,21 @@ PlotSpec response_plot(const Setup& s, const std::string& title, const std::vect
 
 /// Swing-up from hanging at rest to balance (thesis §2.4): scenario_swingup.cpp.
 ScenarioResult swing_up_scenario(const Setup& s);
+
+/// A planned transition: the equilibria, the plan, the target's LQR and the tracking tables
+/// at the sample period (scenario_planned.cpp).
+struct PlannedSwingUp {
+  Eigen::VectorXd from, to;
+  PlanResult plan;
+  LqrResult target_lqr;
+  TrackingTables tables;
+};
+/// Plans from `from` to `to` (planning_equilibrium names) within 80 % of the torque limit and
+/// designs the tracking. @throws std::invalid_argument (no torque limit, bad names),
+/// std::runtime_error (no plan found, with IPOPT's diagnosis).
+PlannedSwingUp plan_swing_up(const Setup& s, const std::string& from, const std::string& to);
+/// The planned swing-up (or transition) scenario: runs with ideal and real sensors.
+ScenarioResult planned_scenario(const Setup& s, const std::string& from, const std::string& to);
 
 /// Copies the gain's entries into figures as K_0, K_1, … and its closed-loop poles' largest
 /// modulus.

@@ -58,8 +58,9 @@ void swing_up_figures(ScenarioRun& run) {
 }  // namespace
 
 ScenarioResult swing_up_scenario(const Setup& s) {
-  if (s.nq != 2 || s.nu != 1)
-    throw std::invalid_argument("swingup: the swing-up is designed for the single pendulum (2 joints, 1 input)");
+  if (s.nu != 1) throw std::invalid_argument("swingup: the swing-up drives one actuated joint");
+  // Two or more links: no energy law generalises; the swing-up is planned.
+  if (s.nq > 2) return planned_scenario(s, "hanging", "upright");
   if (!(s.torque_limit > 0)) throw std::invalid_argument("swingup: the spec needs a torque limit");
   ScenarioResult r;
   const LqrResult lqr = design_lqr(s, thesis_state_weights(s.nq, false), input_weight(s.nu, 1));

@@ -258,7 +258,13 @@ const std::vector<Entry>& entries() {
        [](const Setup& s) { return sweep(s, "Encoder quantisation", "counts", {256, 512, 1024}, 0.01, 0.01, 512); }},
       {{"velocity-estimate", "nonlinear, true against estimated velocity and the estimation error (fig. 27)"}, velocity_estimate},
       {{"swingup", "single: energy swing-up from hanging, the switch to LQR + EKF, ideal and 512-count "
-                   "sensors with noise, and the thesis's law (figs. 33-35)"}, swing_up_scenario},
+                   "sensors with noise, and the thesis's law (figs. 33-35); two or more links: the planned "
+                   "swing-up (as transition)"}, swing_up_scenario},
+      {{"transition", "planned transition between equilibria (--from, --to: hanging, upright, down-up, ...): "
+                      "collocation, time-varying LQR, the catch into LQR + EKF"},
+       [](const Setup& s) {
+         return planned_scenario(s, s.options.from.value_or("hanging"), s.options.to.value_or("upright"));
+       }},
       {{"double-lqr-ekf", "nonlinear double: LQR + EKF, sigma_v = 0.001, sigma_w = 0.0001, 1024 counts, Q2 = 1 and 200 (figs. 28-31)"}, double_lqr_ekf},
   };
   return e;

@@ -20,7 +20,8 @@
 // Bounds: |u_i| ≤ torque limit at every knot and midpoint (a bound on a piecewise quadratic
 // at three points per interval, so between them |u| may exceed it by a little); optionally
 // |θ1 − θ1(0)| ≤ arm limit at every knot and midpoint; x_0 = x_from and x_N = x_to (fixed
-// variables); T ∈ [min_duration, max_duration] when free.
+// variables); u_N = 0 (PlanOptions::zero_final_input, a fixed variable); T ∈
+// [min_duration, max_duration] when free.
 //
 // Angles: the target is the representative of x_to given (e.g. "upright" = all joint angles
 // 0), not any multiple of 2π; the initial guess (the links turning from x_from's angles to
@@ -64,6 +65,10 @@ struct PlanOptions {
   double torque_limit = std::numeric_limits<double>::infinity();
   /// |θ1 − θ1(0)| ≤ arm_limit on the first joint; infinity = none.
   double arm_limit = std::numeric_limits<double>::infinity();
+  /// u_N = 0: the input ends at the target equilibrium's (0 at every named equilibrium, the
+  /// arm's axis being vertical), so the LQR taking over at x_N holds it with no jump in the
+  /// command.
+  bool zero_final_input = true;
   PlanHessian hessian = PlanHessian::kFiniteDifference;
   double tol = 1e-10;             ///< IPOPT tol (and constr_viol_tol)
   int max_iterations = 500;       ///< per initial guess

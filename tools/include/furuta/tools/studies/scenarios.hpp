@@ -38,6 +38,15 @@ struct ScenarioOptions {
   std::optional<Eigen::VectorXd> x0;     ///< initial state (nx)
   /// The plant's integrator: CVODE (default) or ARKODE's explicit Runge–Kutta (faster).
   PlantIntegrator integrator = PlantIntegrator::kCvode;
+  /// The transition scenario's equilibria (planning_equilibrium names: hanging, upright,
+  /// down-up, …, or angles); default hanging → upright.
+  std::optional<std::string> from, to;
+  /// The planned trajectory's duration, s (default 2 s for one or two links, 3 s for more).
+  std::optional<double> plan_duration;
+  /// The plant's model when it differs from the controller's (robustness: a plant with other
+  /// parameters); nullptr = the model the controller is designed on. Used by the planned
+  /// swing-up and transitions.
+  const DynamicsModel* plant_model = nullptr;
 };
 
 /// One simulation of a scenario.

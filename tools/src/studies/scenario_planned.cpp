@@ -1,0 +1,159 @@
+// The swing-up of two or more links, and the transitions between equilibria, by a planned
+// trajectory: direct collocation (furuta/runtime/planning/collocation.hpp) from one
+// equilibrium to another within 80 % of the torque limit (the rest is the feedback's), the
+// plan resampled at the controller's period T (x_k = x(kT), u_k = u(kT + T/2), the average of
+// the planned input over the sample to second order), time-varying LQR along it with the
+// target's DARE as terminal cost (tvlqr.hpp), and the TrajectorySupervisor: track, catch,
+// balance, on an EKF from the known start. Runs: ideal sensors; 1024-count encoders with
+// σ_v = 0.001 rad, σ_w = 0.01 N·m (or the options').
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "furuta/firmware/conventions.hpp"
+#include "furuta/runtime/control/tvlqr.hpp"
+#include "furuta/runtime/control/trajectory_supervisor.hpp"
+#include "furuta/runtime/planning/collocation.hpp"
+#include "scenario_setup.hpp"
+
+namespace furuta::scenario {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+// Q on the tracking error: 10 on the angles, 1 on the rates; R = 1.
+MatrixXd tracking_weights(int nx) {
+  VectorXd q(nx);
+  const double qa = std::getenv("QA") ? std::atof(std::getenv("QA")) : 100.0;
+  const double qr = std::getenv("QR") ? std::atof(std::getenv("QR")) : 1.0;
+  for (int i = 0; i < nx; ++i) q[i] = i % 2 == 0 ? qa : qr;
+  return q.asDiagonal();
+}
+
+// Catch time, whether held to the end (caught, never released, within 0.05 rad of the
+// target), and the time held after the catch.
+void planned_figures(ScenarioRun& run, const VectorXd& target) {
+  const std::vector<LogRow>& rows = run.log.rows();
+  double catch_time = NAN;
+  bool released = false;
+  for (const LogRow& r : rows) {
+    if (std::isnan(catch_time) && (r.mode == kModeCatch || r.mode == kModeBalance)) catch_time = r.t;
+    released = released || r.mode == kModeReleased;
+  }
+  const VectorXd& xf = run.log.final_state();
+  const double error = firmware::pendulum_error(xf.data(), target.data(), static_cast<int>(xf.size()));
+  const bool held = !std::isnan(catch_time) && !released && error < 0.05 && run.summary.completed;
+  run.figures["catch_time"] = catch_time;
+  run.figures["held"] = held ? 1 : 0;
+  run.figures["held_for"] = held ? run.log.final_time() - catch_time : 0.0;
+  run.figures["final_error"] = error;
+  run.summary.stayed_up = held;
+}
+
+}  // namespace
+
+PlannedSwingUp plan_swing_up(const Setup& s, const std::string& from, const std::string& to) {
+  if (!(s.torque_limit > 0)) throw std::invalid_argument("the planned swing-up needs a torque limit in the spec");
+  PlannedSwingUp p;
+  p.from = planning_equilibrium(s.model, from);
+  p.to = planning_equilibrium(s.model, to);
+  PlanOptions po;
+  po.torque_limit = (std::getenv("UF") ? std::atof(std::getenv("UF")) : 0.7) * s.torque_limit;
+  po.duration = s.options.plan_duration.value_or(s.nq <= 3 ? 2.0 : 3.0);
+  po.intervals = s.nq <= 3 ? 60 : 90;
+  p.plan = plan_trajectory(s.model, p.from, p.to, po);
+  if (!p.plan.converged)
+    throw std::runtime_error("no trajectory from " + from + " to " + to + " (" + p.plan.status + "): " +
+                             p.plan.diagnosis);
+  // The plan at the controller's period.
+  const double T = s.options.dt;
+  const Trajectory& traj = p.plan.trajectory;
+  const long N = std::max(1L, std::lround(traj.duration() / T));
+  std::vector<VectorXd> x, u;
+  for (long k = 0; k <= N; ++k) x.push_back(traj.state_at(double(k) * T));
+  for (long k = 0; k < N; ++k) u.push_back(traj.input_at((double(k) + 0.5) * T));
+  // The LQR at the target (u = 0 there), then the time-varying gains along the plan.
+  const Linearization lin = linearize(s.model, p.to, VectorXd::Zero(s.nu));
+  const Discretization d = c2d(lin.F, lin.G, T);
+  const MatrixXd Q = tracking_weights(s.nx), R = input_weight(s.nu, 1.0);
+  p.target_lqr = dlqr(d.Phi, d.Gamma, Q, R);
+  const TvlqrResult tv = tvlqr(s.model, x, u, T, Q, R, p.target_lqr.S);
+  p.tables.sample_period = T;
+  for (long k = 0; k < N; ++k) {
+    p.tables.x_ref.push_back(x[static_cast<std::size_t>(k)]);
+    p.tables.u_ref.push_back(u[static_cast<std::size_t>(k)][0]);
+    p.tables.K.push_back(tv.K[static_cast<std::size_t>(k)]);
+  }
+  return p;
+}
+
+ScenarioResult planned_scenario(const Setup& s, const std::string& from, const std::string& to) {
+  if (s.nu != 1) throw std::invalid_argument("the planned swing-up drives one actuated joint");
+  const PlannedSwingUp p = plan_swing_up(s, from, to);
+  ScenarioResult r;
+  r.figures["plan_iterations"] = p.plan.iterations;
+  r.figures["plan_seconds"] = p.plan.solve_seconds;
+  r.figures["plan_max_defect_relative"] = p.plan.max_defect_relative;
+  r.figures["plan_max_abs_u"] = p.plan.max_abs_u;
+  r.figures["plan_duration"] = p.plan.trajectory.duration();
+  record_gain(r, p.target_lqr);
+  const ScenarioOptions& o = s.options;
+  struct Case {
+    std::string label;
+    double sv, sw;
+    long counts;
+  };
+  std::vector<Case> cases{{"ideal sensors", o.sensor_noise.value_or(0), o.actuator_noise.value_or(0),
+                           o.counts_per_rev.value_or(0)},
+                          {"", o.sensor_noise.value_or(0.001), o.actuator_noise.value_or(0.01),
+                           o.counts_per_rev.value_or(1024)}};
+  if (cases[0].sv == cases[1].sv && cases[0].sw == cases[1].sw && cases[0].counts == cases[1].counts)
+    cases.pop_back();
+  for (Case& c : cases)
+    if (c.sv != 0 || c.sw != 0 || c.counts != 0) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "%s, sigma_v = %g rad, sigma_w = %g N m",
+                    c.counts > 0 ? (std::to_string(c.counts) + " counts").c_str() : "ideal encoders", c.sv, c.sw);
+      c.label = buf;
+    }
+  const double duration = s.duration(p.plan.trajectory.duration() + 6.0);
+  const VectorXd x0 = s.x0(p.from);
+  SummaryOptions summary = upright_summary(s);
+  for (const Case& c : cases) {
+    RunSpec run{c.label, o.plant_model ? o.plant_model : &s.model, c.sv, c.sw, c.counts, x0, duration, summary, {},
+                [&s, &p, &c](const Plant& plant) -> std::unique_ptr<Controller> {
+                  return std::make_unique<TrajectorySupervisor>(p.tables, p.to, p.target_lqr.K,
+                                                                make_ekf(s, plant, c.sv, c.sw, p.from),
+                                                                s.torque_limit);
+                }};
+    ScenarioRun result = simulate(s, run);
+    planned_figures(result, p.to);
+    r.runs.push_back(std::move(result));
+  }
+  const std::vector<std::string> j = s.model.joint_names();
+  PlotSpec& plot = r.plot;
+  plot.title = "Planned " + from + " to " + to + " of " + s.model.name() + ": tracking and the catch";
+  plot.columns = 2;
+  auto per_run = [&](const std::string& column) {
+    std::vector<PlotSeries> v;
+    for (size_t i = 0; i < r.runs.size(); ++i) v.push_back({column, r.runs[i].label, "lines", static_cast<int>(i)});
+    return v;
+  };
+  plot.panels.push_back({"Arm angle", "t [s]", "rad", "t", per_run(j[0])});
+  PlotPanel links{"Pendulum joint angles, " + r.runs.back().label, "t [s]", "rad", "t", {}};
+  for (int k = 1; k < s.nq; ++k) links.series.push_back({j[static_cast<std::size_t>(k)], j[static_cast<std::size_t>(k)], "lines",
+                                                         static_cast<int>(r.runs.size() - 1)});
+  plot.panels.push_back(links);
+  plot.panels.push_back({"Motor torque", "t [s]", "N m", "t", per_run("u_applied")});
+  plot.panels.push_back({"Mode (2 track, 3 catch, 4 balance, 5 off)", "t [s]", "", "t", per_run("mode")});
+  for (const ScenarioRun& run : r.runs)
+    if (run.figures.at("held") == 0)
+      r.notes.push_back(run.label + ": not held (catch time " + std::to_string(run.figures.at("catch_time")) +
+                        " s, final error " + std::to_string(run.figures.at("final_error")) + " rad)");
+  return r;
+}
+
+}  // namespace furuta::scenario
