@@ -27,6 +27,8 @@ find_package(nlohmann_json 3 REQUIRED)                      # nlohmann-json3-dev
 
 set(FURUTA_WARNINGS -Wall -Wextra -Wpedantic)
 
+include(cmake/FurutaSanitize.cmake)  # FURUTA_SANITIZE, FURUTA_BUILD_FUZZERS
+
 include(cmake/FurutaGenerate.cmake)
 
 # furuta::firmware_controller — the header-only controller of firmware/include/furuta/firmware/
@@ -58,3 +60,4 @@ if(FURUTA_BUILD_BENCHMARKS)
 endif()
 
 include(cmake/FurutaInstall.cmake)
+furuta_sanitizer_defaults()

@@ -9,13 +9,18 @@ function(furuta_add_gtest name)
   target_compile_options(${name} PRIVATE ${FURUTA_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     FURUTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FURUTA_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(FURUTA_SANITIZE)  # the sanitizer options and suppressions (cmake/FurutaSanitize.cmake)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FURUTA_SANITIZER_ENV}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # The folders mirror the libraries: modeler/, runtime/, tools/ (and the furuta command),
 # generated/ (committed models, furuta_add_model), firmware/, consumer/ (find_package), and
 # architecture/ (what each library may include).
-foreach(area IN ITEMS architecture modeler runtime tools generated consumer firmware)
+# fuzz/ holds the libFuzzer targets and their corpora (FURUTA_BUILD_FUZZERS, Clang).
+foreach(area IN ITEMS architecture modeler runtime tools generated consumer firmware fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -13,3 +13,4 @@ add_test(NAME architecture_layering_detects_violations
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(architecture_layering_detects_violations PROPERTIES
   PASS_REGULAR_EXPRESSION "modeler/src/uses_runtime.cpp: #include \"furuta/runtime/model/model.hpp\".*runtime/src/uses_ginac.cpp: #include <ginac/ginac.h>.*firmware/include/uses_eigen.hpp: #include <Eigen/Dense>")
+furuta_sanitizer_environment()  # the sanitized build's environment (cmake/FurutaSanitize.cmake)

@@ -1,6 +1,6 @@
 # cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DPREFIX=... -DCONSUMER_SOURCE_DIR=...
 #       -DCONSUMER_BINARY_DIR=... -DGENERATOR=... -DMAKE_PROGRAM=... -DCONFIG=...
-#       -DCXX_COMPILER=...
+#       -DCXX_COMPILER=... [-DCXX_FLAGS=<list>]
 #       -P run_consumer.cmake
 # 1. cmake --install BUILD_DIR into a fresh PREFIX;
 # 2. checks that the installed CMake files do not point into the source or build tree;
@@ -46,6 +46,9 @@ foreach(file IN LISTS package_files)
   endforeach()
 endforeach()
 
+# The flags the installed libraries were built with beyond the build type's (a sanitized
+# build's -fsanitize=...), for compiling and linking the consumer.
+string(JOIN " " cxx_flags ${CXX_FLAGS})
 set(build_type_arg "")
 if(CONFIG)
   set(build_type_arg -DCMAKE_BUILD_TYPE=${CONFIG})
@@ -54,6 +57,8 @@ run(configure ${CMAKE_COMMAND} -G ${GENERATOR}
     -S ${CONSUMER_SOURCE_DIR} -B ${CONSUMER_BINARY_DIR}
     -DCMAKE_PREFIX_PATH=${PREFIX}
     -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+    "-DCMAKE_CXX_FLAGS=${cxx_flags}"
+    "-DCMAKE_EXE_LINKER_FLAGS=${cxx_flags}"
     -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
     -DFURUTA_EXAMPLES_DIR=${SOURCE_DIR}/examples

@@ -53,6 +53,15 @@ add_test(NAME firmware_fil_host
          COMMAND ${FURUTA_BASH} ${script} host $<TARGET_FILE:furuta_fil_host> ${out}/host.txt)
 set_tests_properties(firmware_fil_host PROPERTIES FIXTURES_SETUP firmware_host_run TIMEOUT 60)
 
+# Not in a sanitized build (FURUTA_SANITIZE, docs/testing.md): the cross build, the symbol
+# and size checks and the QEMU run are the arm-none-eabi toolchain's and the target's (no
+# sanitizer runtime exists for the bare-metal Cortex-M4F, and none of it runs host code of this
+# build); the host side of the loop (firmware_fil_host) and the controller's tests run sanitized.
+furuta_sanitizer_environment()
+if(FURUTA_SANITIZE)
+  message(STATUS "Firmware tests (cross build, QEMU) skipped: sanitized build (${FURUTA_SANITIZE})")
+  return()
+endif()
 find_program(FURUTA_ARM_GCC arm-none-eabi-gcc)
 find_program(FURUTA_ARM_GXX arm-none-eabi-g++)
 find_program(FURUTA_QEMU_ARM qemu-system-arm)

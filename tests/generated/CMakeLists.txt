@@ -55,3 +55,4 @@ while(add_model_errors)
   set_tests_properties(furuta_add_model_rejects_${case} PROPERTIES
     PASS_REGULAR_EXPRESSION "${expected}")
 endwhile()
+furuta_sanitizer_environment()  # the sanitized build's environment (cmake/FurutaSanitize.cmake)

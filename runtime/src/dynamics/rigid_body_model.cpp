@@ -140,7 +140,9 @@ RigidBodyData::RigidBodyData(const RigidBodyModel& model) {
   H = Eigen::MatrixXd::Zero(nq, nq);
   rhs = Q = qws = qdws = qddws = Eigen::VectorXd::Zero(nq);
   uws = Eigen::VectorXd::Zero(model.num_inputs());
-  llt = Eigen::LLT<Eigen::MatrixXd>(nq);
+  // The factorisation's storage, sized once: a factorisation of the identity (an LLT made by
+  // its size constructor leaves its status m_info uninitialised, and assigning it reads it).
+  llt.compute(Eigen::MatrixXd::Identity(nq, nq));
   kin.frames.assign(static_cast<std::size_t>(model.num_rows()) + 1, Eigen::Matrix4d::Identity());
   kin.joint_origins.setZero(3, nq);
   kin.joint_axes.setZero(3, nq);

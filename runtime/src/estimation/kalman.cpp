@@ -62,7 +62,9 @@ KalmanCorrector::KalmanCorrector(const ConstMatrixRef& D, const ConstMatrixRef& 
   LcV_.resize(nx, ny);
   e_ = Eigen::VectorXd::Zero(ny);
   Se_.resize(ny);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(ny);
+  // The factorisation's storage, sized once: a factorisation of the identity (an LLT made by
+  // its size constructor leaves its status m_info uninitialised, and assigning it reads it).
+  llt_.compute(Eigen::MatrixXd::Identity(ny, ny));
 }
 
 void KalmanCorrector::correct(const Eigen::VectorXd& x_bar, const Eigen::MatrixXd& P_bar,

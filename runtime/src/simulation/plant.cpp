@@ -119,7 +119,9 @@ struct Plant::Impl {
     B.resize(nx, nu);
     H.resize(nq, nq);
     Hc.resize(nq, nq);
-    ldlt = Eigen::LDLT<Eigen::MatrixXd>(nq);
+    // The factorisation's storage, sized once: a factorisation of the identity (an LDLT made
+    // by its size constructor leaves its status m_info uninitialised, and assigning it reads it).
+    ldlt.compute(Eigen::MatrixXd::Identity(nq, nq));
     xdot.resize(nx);
     q.resize(nq);
     a.resize(nq);
