@@ -1,0 +1,2 @@
+# The default controller in double precision (for tests on the shipped double models).
+scalar: double

@@ -1,0 +1,2 @@
+estimator: &e {sensor_noise: 0.001}
+switch: *e

@@ -1,0 +1,1 @@
+safety: {dead_band_counts: 1e10}

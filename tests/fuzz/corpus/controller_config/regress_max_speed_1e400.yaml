@@ -1,0 +1,1 @@
+safety: {max_speed: 1e400}

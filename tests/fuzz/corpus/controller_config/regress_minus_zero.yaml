@@ -1,0 +1,1 @@
+estimator: {sensor_noise: -0}

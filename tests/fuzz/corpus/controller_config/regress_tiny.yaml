@@ -1,0 +1,1 @@
+sample_period: 1e-324

@@ -1,0 +1,1 @@
+encoders: {zero_angles: [1e400, 180deg]}
