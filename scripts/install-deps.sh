@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages furuta needs, if any is missing.
 #   build:      compiler, CMake, GiNaC, Eigen, SUNDIALS, fmt, yaml-cpp, CLI11, nlohmann-json
-#   tests:      GoogleTest; firmware tests: arm-none-eabi GCC + newlib, QEMU
+#   tests:      GoogleTest; firmware tests: arm-none-eabi GCC + newlib, QEMU;
+#               the sanitized build and the fuzzers: Clang and its runtimes (libclang_rt
+#               asan/ubsan/fuzzer: libclang-rt-14-dev)
 #   plots:      gnuplot;  benchmarks: Google Benchmark, valgrind, SymPy (baseline)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libginac-dev libeigen3-dev libsundials-dev libfmt-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev
   gnuplot-nox
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   valgrind python3-sympy
