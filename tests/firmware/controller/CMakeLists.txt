@@ -28,13 +28,14 @@ furuta_add_gtest(firmware_controller_test SOURCES controller_test.cpp
 target_compile_options(firmware_controller_test PRIVATE -Werror)
 
 # Hostile counts and periods on the header-only controller (counts_attack_test.cpp), with the
-# default constants and the rig's "motor off on leaving the window"; and the same test built
+# default constants, the rig's "motor off on leaving the window" and the float export; and the same test built
 # with the undefined-behaviour sanitizer, which aborts on any undefined arithmetic.
 furuta_add_model(fw_unit_single_off SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_single.yaml
                  NAME fw_unit_off CONTROLLER
                  CONTROLLER_CONFIG ${PROJECT_SOURCE_DIR}/tests/tools/controller/window_off.yaml)
 target_compile_options(fw_unit_single_off PRIVATE -Werror -fno-exceptions -fno-rtti)
-set(attack_libs furuta::firmware_controller furuta::furuta_single fw_unit_single_double fw_unit_single_off)
+set(attack_libs furuta::firmware_controller furuta::furuta_single fw_unit_single_double fw_unit_single_off
+                fw_unit_single_float fw_unit_float_model)
 furuta_add_gtest(firmware_counts_attack_test SOURCES counts_attack_test.cpp LIBS ${attack_libs})
 target_compile_options(firmware_counts_attack_test PRIVATE -Werror)
 furuta_add_gtest(firmware_counts_attack_ubsan_test SOURCES counts_attack_test.cpp LIBS ${attack_libs})

@@ -1,7 +1,8 @@
 // The header-only controller (furuta/firmware/controller.hpp, safety.hpp) on hostile inputs:
 // counts anywhere in int32 (jumps of ±2^31, INT32_MIN / INT32_MAX, −1 → INT32_MAX), a
 // hardware counter wrapping INT32_MAX → INT32_MIN while the pendulum turns slowly, periods
-// 0, negative, NaN, ±inf, 1e9, the operator stop toggling, and 10^6 random samples. Every
+// 0, negative, NaN, ±inf, 1e9, the operator stop toggling, and 10^6 random samples, on the
+// double exports (default constants, window off) and the float export on the float model. Every
 // command must be finite with |torque| ≤ U_max, |voltage| ≤ V_supply, amplifier in [0, 5] V;
 // the stop latched on the sample it is seen; Fault left only through reset() (or to Off by
 // the stop). This file is also built with -fsanitize=undefined -fno-sanitize-recover (the
@@ -18,7 +19,9 @@
 #include <type_traits>
 
 #include "furuta_single.hpp"
+#include "fw_float_model.hpp"
 #include "fw_unit_double_controller.hpp"
+#include "fw_unit_float_controller.hpp"
 #include "fw_unit_off_controller.hpp"
 
 namespace {
@@ -44,6 +47,28 @@ static_assert(fw::count_difference<std::int32_t, std::uint32_t>(0, kMin) == kMin
 static_assert(fw::count_difference<std::int32_t, std::uint32_t>(kMin, 0) == kMin, "2^31 apart");
 static_assert(fw::count_difference<std::int32_t, std::uint32_t>(kMax, 0) == kMax, "largest step");
 static_assert(fw::count_difference<std::int32_t, std::uint32_t>(-5, 7) == -12, "plain");
+
+// The exported constants and the controller's state hold counts in fixed-width types only, so
+// the arithmetic on them is the same with the host's 64-bit long as with the Cortex-M4's
+// 32-bit long (int is 32 bits on both; no `long` anywhere in the counts' path).
+template <class T>
+using Element = std::remove_cv_t<std::remove_extent_t<T>>;
+static_assert(std::is_same_v<Element<decltype(fw_unit_double_controller::Constants::kCountsPerRev)>,
+                             std::int32_t>, "counts per revolution: int32");
+static_assert(std::is_same_v<Element<decltype(fw_unit_float_controller::Constants::kCountsPerRev)>,
+                             std::int32_t>, "counts per revolution: int32");
+static_assert(std::is_same_v<Element<decltype(fw::ControllerState<float, 4, 2>::last_counts)>,
+                             std::int32_t>, "the last reading: int32");
+static_assert(std::is_same_v<Element<decltype(fw::ControllerState<float, 4, 2>::position)>,
+                             std::int64_t>, "the accumulated count: int64");
+static_assert(sizeof(int) == 4, "int is 32 bits here as on the Cortex-M4");
+static_assert(fw_unit_double_controller::Constants::kDeadBand <= (1 << 30) &&
+                  fw_unit_double_controller::Constants::kCountsPerRev[0] <= (1 << 30) &&
+                  fw_unit_double_controller::Constants::kCountsPerRev[1] <= (1 << 30),
+              "the export's ranges (N, dead band ≤ 2^30)");
+// The largest accumulated count plus the largest step fits the 64-bit position: no overflow.
+static_assert(fw::kMaxPosition <= std::numeric_limits<std::int64_t>::max() - (std::int64_t(1) << 31),
+              "saturated position + one step");
 
 // The reference: the same difference in 64-bit arithmetic, reduced mod 2^32 into [−2^31, 2^31).
 std::int64_t reference_difference(std::int32_t now, std::int32_t before) {
@@ -203,6 +228,8 @@ struct Named : fw::Controller<M, C> {
 };
 using DefaultN = Named<furuta_single::Model, fw_unit_double_controller::Constants>;
 using WindowOffN = Named<furuta_single::Model, fw_unit_off_controller::Constants>;
+// The float export on the float model (the Cortex-M4F's single precision).
+using FloatN = Named<fw_float_model::Model, fw_unit_float_controller::Constants>;
 
 template <class Ctl>
 void run_edge_cases() {
@@ -276,6 +303,7 @@ void run_edge_cases() {
 
 TEST(FirmwareCounts, EdgeCountsAndPeriodsDefault) { run_edge_cases<DefaultN>(); }
 TEST(FirmwareCounts, EdgeCountsAndPeriodsWindowOff) { run_edge_cases<WindowOffN>(); }
+TEST(FirmwareCounts, EdgeCountsAndPeriodsFloat) { run_edge_cases<FloatN>(); }
 
 TEST(FirmwareCounts, CounterWrapWhileThePendulumTurnsSlowly) {
   // The pendulum's counter read INT32_MAX − 300 at reset (its origin); the pendulum turns
@@ -349,5 +377,6 @@ void run_random(long samples, std::uint32_t seed) {
 
 TEST(FirmwareCounts, RandomSamplesDefault) { run_random<DefaultN>(1000000, 1); }
 TEST(FirmwareCounts, RandomSamplesWindowOff) { run_random<WindowOffN>(200000, 2); }
+TEST(FirmwareCounts, RandomSamplesFloat) { run_random<FloatN>(200000, 3); }
 
 }  // namespace
