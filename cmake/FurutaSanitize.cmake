@@ -29,10 +29,18 @@ endif()
 
 # The environment of a test in a sanitized build: every report is fatal, stack traces on, the
 # leak checker told about the third-party leaks of tests/sanitizers/lsan.supp.
-set(FURUTA_SANITIZER_ENV
-  "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
-  "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
-  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
+set(FURUTA_ASAN_OPTIONS
+    "detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1")
+set(FURUTA_UBSAN_OPTIONS "print_stacktrace=1:halt_on_error=1")
+set(FURUTA_LSAN_OPTIONS "suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
+set(FURUTA_SANITIZER_ENV "ASAN_OPTIONS=${FURUTA_ASAN_OPTIONS}" "UBSAN_OPTIONS=${FURUTA_UBSAN_OPTIONS}"
+                         "LSAN_OPTIONS=${FURUTA_LSAN_OPTIONS}")
+# Reports name functions and lines only with llvm-symbolizer (Debian: llvm-14, installed with clang).
+find_program(FURUTA_LLVM_SYMBOLIZER NAMES llvm-symbolizer llvm-symbolizer-14
+             HINTS /usr/lib/llvm-14/bin)
+if(FURUTA_SANITIZE AND FURUTA_LLVM_SYMBOLIZER)
+  list(APPEND FURUTA_SANITIZER_ENV "ASAN_SYMBOLIZER_PATH=${FURUTA_LLVM_SYMBOLIZER}")
+endif()
 
 # furuta_sanitizer_environment(): in a sanitized build, gives every add_test() test declared so
 # far in the calling directory the sanitizer environment (CMake sets test properties per
@@ -49,17 +57,14 @@ function(furuta_sanitizer_environment)
 endfunction()
 
 # The same settings compiled into every executable of a sanitized build, as the sanitizers'
-# defaults (__asan_default_options, __ubsan_default_options, __lsan_default_suppressions), for
-# the runs CTest does not start: the furuta command generating models during the build, the
-# GoogleTest discovery after each link, an executable started by hand. The environment still
-# wins where it is set. The suppressions are the text of tests/sanitizers/lsan.supp.
+# defaults (__asan_default_options, __ubsan_default_options, __lsan_default_options: the
+# suppression file by its path), for the runs CTest does not start: the furuta command
+# generating models during the build, the GoogleTest discovery after each link, an executable
+# started by hand. The environment still wins where it is set.
 function(furuta_sanitizer_defaults)
   if(NOT FURUTA_SANITIZE)
     return()
   endif()
-  set(supp_file ${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp)
-  set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${supp_file})
-  file(READ ${supp_file} FURUTA_LSAN_SUPPRESSIONS)
   set(source ${PROJECT_BINARY_DIR}/furuta_sanitizer_defaults.cpp)
   configure_file(${PROJECT_SOURCE_DIR}/tests/sanitizers/sanitizer_defaults.cpp.in ${source} @ONLY)
   set(dirs ${PROJECT_SOURCE_DIR})
