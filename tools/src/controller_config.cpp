@@ -119,8 +119,11 @@ class Reader {
     try {
       const detail::ParsedExpr p = detail::parse_expression(node.Scalar(), detail::ExprSymbols{});
       const GiNaC::ex v = p.value.evalf();
-      if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-        return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+      if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+        const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+        if (!std::isfinite(d)) ctx_.fail(at, key, "a finite number", detail::describe(node));
+        return d;
+      }
     } catch (const detail::ExprError& e) {
       ctx_.fail(YamlContext::shifted(at, e.offset), key, e.expected, e.found);
     }

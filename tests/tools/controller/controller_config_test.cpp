@@ -70,6 +70,16 @@ TEST(ControllerConfig, ErrorsNameTheirPlace) {
   expect_error("estimator: {sensor_noise: 1x}\n", 1, 28, "estimator.sensor_noise");  // unit
 }
 
+TEST(ControllerConfig, NumbersBeyondADoubleAreErrors) {
+  // 1e400 evaluates exactly and rounds to +inf as a double: "positive", yet no period, speed
+  // or weight (found by the controller config fuzzer, tests/fuzz/corpus/controller_config).
+  expect_error("sample_period: 1e400\n", 1, 16, "sample_period");
+  expect_error("safety: {max_speed: 1e400}\n", 1, 21, "safety.max_speed");
+  expect_error("lqr: {q_diag: [1, 0, 1e400, 0]}\n", 1, 22, "lqr.q_diag[2]");
+  // The largest double is still a number (its range for a float export is the export's).
+  EXPECT_EQ(parse_controller_config("scalar: double\nlqr: {r: 1e300}\n", "c.yaml").r, 1e300);
+}
+
 TEST(ControllerExport, RejectsModelsItCannotControl) {
   ModelSpec spec = load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/furuta_single.yaml");
   ControllerConfig c = default_controller_config();
