@@ -18,6 +18,30 @@ set(fuzz_runs 3000)         # mutated inputs a CTest run (the long runs: docs/te
 set(fuzz_time 240)          # s: -max_total_time, below the CTest timeout
 set(fuzz_unit_timeout 10)   # s an input at most: a slower input is a failure (a "timeout")
 
+# The code under test, compiled once more with libFuzzer's coverage instrumentation
+# (-fsanitize=fuzzer-no-link) so the fuzzers are guided by its branches: the spec reader and
+# its validation, the expression language, the controller config reader and the spec→plant
+# bridge. Their objects are linked into the fuzzers ahead of the libraries (which then supply
+# only the rest: GiNaC-side derivation, the runtime). The exported controller is header-only,
+# instrumented where controller_step_fuzzer.cpp instantiates it.
+set(fuzzed_sources
+  ${PROJECT_SOURCE_DIR}/modeler/src/expression_parser.cpp
+  ${PROJECT_SOURCE_DIR}/modeler/src/spec.cpp
+  ${PROJECT_SOURCE_DIR}/modeler/src/spec_devices.cpp
+  ${PROJECT_SOURCE_DIR}/modeler/src/spec_parameters.cpp
+  ${PROJECT_SOURCE_DIR}/modeler/src/spec_parser.cpp
+  ${PROJECT_SOURCE_DIR}/modeler/src/spec_rows.cpp
+  ${PROJECT_SOURCE_DIR}/modeler/src/spec_validate.cpp
+  ${PROJECT_SOURCE_DIR}/modeler/src/spec_yaml.cpp
+  ${PROJECT_SOURCE_DIR}/tools/src/controller_config.cpp
+  ${PROJECT_SOURCE_DIR}/tools/src/plant_from_spec.cpp)
+add_library(furuta_fuzzed_code OBJECT ${fuzzed_sources})
+target_link_libraries(furuta_fuzzed_code PUBLIC furuta::tools fmt::fmt)
+target_include_directories(furuta_fuzzed_code PRIVATE ${PROJECT_SOURCE_DIR}/modeler/src
+                                                      ${PROJECT_SOURCE_DIR}/tools/src)
+target_compile_definitions(furuta_fuzzed_code PRIVATE FURUTA_VERSION="${PROJECT_VERSION}")
+target_compile_options(furuta_fuzzed_code PRIVATE ${FURUTA_WARNINGS} -fsanitize=fuzzer-no-link)
+
 # furuta_add_fuzzer(<name> SOURCE <file> LIBS <targets...> MAX_LEN <bytes>)
 function(furuta_add_fuzzer name)
   cmake_parse_arguments(ARG "" "SOURCE;MAX_LEN" "LIBS" ${ARGN})
@@ -36,9 +60,10 @@ function(furuta_add_fuzzer name)
   set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 300 LABELS fuzz)
 endfunction()
 
-furuta_add_fuzzer(spec SOURCE spec_fuzzer.cpp LIBS furuta::tools MAX_LEN 16384)
-furuta_add_fuzzer(expression SOURCE expression_fuzzer.cpp LIBS furuta::modeler MAX_LEN 4096)
-furuta_add_fuzzer(controller_config SOURCE controller_config_fuzzer.cpp LIBS furuta::tools
+furuta_add_fuzzer(spec SOURCE spec_fuzzer.cpp LIBS furuta_fuzzed_code furuta::tools MAX_LEN 16384)
+furuta_add_fuzzer(expression SOURCE expression_fuzzer.cpp LIBS furuta_fuzzed_code furuta::modeler
+                  MAX_LEN 4096)
+furuta_add_fuzzer(controller_config SOURCE controller_config_fuzzer.cpp LIBS furuta_fuzzed_code furuta::tools
                   MAX_LEN 4096)
 furuta_add_fuzzer(controller_step SOURCE controller_step_fuzzer.cpp
                   LIBS furuta::firmware_controller furuta::furuta_single fw_unit_single_double
