@@ -95,14 +95,13 @@ TEST(FirmwareCounts, DifferenceWithThirtyTwoBitTypesMatchesTheModularReference) 
   EXPECT_EQ((fw::count_difference<std::int16_t, std::uint16_t>(32767, -1)), -32768);
 }
 
-// ---- read_encoders: jump guard and position across wraps.
+// ---- read_encoders: jump guard and position across wraps. The constants read_encoders reads
+// (safety.hpp), no more: Clang warns of unused ones.
 struct Rig {
   static constexpr int kNumSensors = 2;
   static constexpr std::int32_t kCountsPerRev[2] = {4096, 1 << 30};
   static constexpr double kZeroAngle[2] = {0.0, M_PI};
   static constexpr int kDeadBand = 2;
-  static constexpr double kSamplePeriod = 0.01;
-  static constexpr double kMaxSpeed = 100;
 };
 
 TEST(FirmwareCounts, JumpGuardRejectsEveryJumpBeyondAQuarterTurn) {
