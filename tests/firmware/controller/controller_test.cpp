@@ -109,7 +109,8 @@ TEST(FirmwareController, SafetyOnBadSamples) {
   EXPECT_TRUE(cmd.faults & fw::kBadInput);
   // Garbage: never beyond the torque limit, amplifier within [0, 5] V.
   for (std::int32_t g : {INT_MAX, INT_MIN, 12345, -999}) {
-    const std::int32_t counts[2] = {g, -g};
+    // −g modulo 2^32 (INT_MIN stays INT_MIN): negating INT_MIN as an int32 is undefined.
+    const std::int32_t counts[2] = {g, static_cast<std::int32_t>(0u - static_cast<std::uint32_t>(g))};
     cmd = FloatController::step(c, counts, 1e-30f, false);
     EXPECT_LE(std::fabs(cmd.torque), fw_unit_float_controller::kTorqueLimit);
     EXPECT_GE(cmd.amplifier, 0.0f);
