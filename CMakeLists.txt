@@ -28,6 +28,8 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)     # coinor-libipopt-de
 
 set(FURUTA_WARNINGS -Wall -Wextra -Wpedantic)
 
+include(cmake/FurutaSanitize.cmake)  # FURUTA_SANITIZE, FURUTA_BUILD_FUZZERS
+
 include(cmake/FurutaGenerate.cmake)
 
 # furuta::firmware_controller — the header-only controller of firmware/include/furuta/firmware/
@@ -59,3 +61,4 @@ if(FURUTA_BUILD_BENCHMARKS)
 endif()
 
 include(cmake/FurutaInstall.cmake)
+furuta_sanitizer_defaults()
