@@ -10,7 +10,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build="${FURUTA_SANITIZED_BUILD_DIR:-$root/build-sanitized}"
 phase() { printf '== %s: %ss\n' "$1" "$2"; }
 start=$SECONDS
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+# -O1: what the sanitizers need for usable reports, and a third of the compile time of -O3.
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+      -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" \
       -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
       -DFURUTA_SANITIZE=address,undefined -DFURUTA_BUILD_FUZZERS=ON -DFURUTA_BUILD_BENCHMARKS=OFF
 cmake --build "$build" -j "$(nproc)"

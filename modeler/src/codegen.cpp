@@ -112,10 +112,13 @@ Program build_program(const SymbolicModel& M, const CodegenOptions& options) {
     // ∂r/∂q_k − (∂H/∂q_k) q̈
     std::vector<int> vq(n), vqd(n);
     for (int i = 0; i < n; ++i) {
-      int v = s.neg(s.add(b.build(M.dh_dq[i][k]), b.build(M.dg_dq[i][k])));
+      // One node-creating call per statement: a fixed order of nodes on every compiler.
+      const int dg = b.build(M.dg_dq[i][k]);
+      int v = s.neg(s.add(b.build(M.dh_dq[i][k]), dg));
       for (int j = 0; j < n; ++j) v = s.sub(v, s.mul(b.build(M.dH[k](i, j)), qdd[j]));
       vq[i] = v;
-      vqd[i] = s.sub(b.build(M.Q[i].diff(M.qd[k])), b.build(M.dh_dqd[i][k]));
+      const int dh = b.build(M.dh_dqd[i][k]);
+      vqd[i] = s.sub(b.build(M.Q[i].diff(M.qd[k])), dh);
     }
     const std::vector<int> dq = solve(s, f, vq), dqd = solve(s, f, vqd);
     for (int i = 0; i < n; ++i) {
@@ -138,7 +141,10 @@ Program build_program(const SymbolicModel& M, const CodegenOptions& options) {
   int T = s.constant(0);
   for (int i = 0; i < n; ++i) {
     int row = s.mul(H[i * n + i], b.qd(i));
-    for (int j = i + 1; j < n; ++j) row = s.add(row, s.mul(s.mul(s.constant(2), H[i * n + j]), b.qd(j)));
+    for (int j = i + 1; j < n; ++j) {
+      const int qd = b.qd(j);
+      row = s.add(row, s.mul(s.mul(s.constant(2), H[i * n + j]), qd));
+    }
     T = s.add(T, s.mul(row, b.qd(i)));
   }
   T = s.mul(s.constant(0.5), T);

@@ -60,7 +60,10 @@ int SlpBuilder::coefficient(const std::vector<Term>& terms) {
   std::vector<HTerm> primitive;
   for (const Term& t : terms)
     primitive.push_back(HTerm{t.factors, slp_.constant((t.coef / content).to_double())});
-  return slp_.mul(slp_.constant(content.to_double()), horner(primitive));
+  // Nodes are created in a fixed order (never two in one call's arguments, whose order of
+  // evaluation C++ leaves to the compiler): the same spec gives the same bytes everywhere.
+  const int rest = horner(primitive);
+  return slp_.mul(slp_.constant(content.to_double()), rest);
 }
 
 int SlpBuilder::horner(std::vector<HTerm> terms) {
@@ -101,7 +104,8 @@ int SlpBuilder::horner(std::vector<HTerm> terms) {
     if (--it->exp == 0) t.factors.erase(it);
     with.push_back(std::move(t));
   }
-  const int inner = slp_.mul(var_node(best), horner(std::move(with)));
+  const int rest = horner(std::move(with));
+  const int inner = slp_.mul(var_node(best), rest);
   if (without.empty()) return inner;
   return slp_.add(horner(std::move(without)), inner);
 }
@@ -119,12 +123,14 @@ int SlpBuilder::power(int var, int exp) {
   if (it != powers_.end()) return it->second;
   int node;
   if (exp < 0) {
-    node = slp_.div(slp_.constant(1), power(var, -exp));
+    const int p = power(var, -exp);
+    node = slp_.div(slp_.constant(1), p);
   } else if (exp % 2 == 0) {
     const int half = power(var, exp / 2);
     node = slp_.mul(half, half);
   } else {
-    node = slp_.mul(power(var, exp - 1), var_node(var));
+    const int v = var_node(var);
+    node = slp_.mul(power(var, exp - 1), v);
   }
   powers_[key] = node;
   return node;
@@ -141,21 +147,28 @@ int SlpBuilder::trig_pair(bool cumulative, int index, bool want_sin) {
   if (!cumulative || a.prev < 0) {
     // sin/cos of q_k + offset, one call each (the compiler pairs them into sincos).
     const int k = a.joints.back();
-    const int arg = slp_.add(q(k), angle_node(a.offset));
+    const int offset = angle_node(a.offset);
+    const int arg = slp_.add(q(k), offset);
     return want_sin ? slp_.sin(arg) : slp_.cos(arg);
   }
   // ψ = ψ_prev + gap + φ_k by the addition formulas.
   int s = trig_pair(true, a.prev, true), c = trig_pair(true, a.prev, false);
   if (!a.gap.is_zero()) {
     const int sg = angle_node(GiNaC::sin(a.gap)), cg = angle_node(GiNaC::cos(a.gap));
-    const int s2 = slp_.add(slp_.mul(s, cg), slp_.mul(c, sg));
-    const int c2 = slp_.sub(slp_.mul(c, cg), slp_.mul(s, sg));
+    const int csg = slp_.mul(c, sg), scg = slp_.mul(s, cg);
+    const int s2 = slp_.add(scg, csg);
+    const int ssg = slp_.mul(s, sg), ccg = slp_.mul(c, cg);
+    const int c2 = slp_.sub(ccg, ssg);
     s = s2, c = c2;
   }
   const int k = a.joints.back();
   const int sk = trig_pair(false, k, true), ck = trig_pair(false, k, false);
-  return want_sin ? slp_.add(slp_.mul(s, ck), slp_.mul(c, sk))
-                  : slp_.sub(slp_.mul(c, ck), slp_.mul(s, sk));
+  if (want_sin) {
+    const int csk = slp_.mul(c, sk), sck = slp_.mul(s, ck);
+    return slp_.add(sck, csk);
+  }
+  const int ssk = slp_.mul(s, sk), cck = slp_.mul(c, ck);
+  return slp_.sub(cck, ssk);
 }
 
 int SlpBuilder::var_node(int var) {

@@ -63,8 +63,15 @@ PlannedSwingUp plan_swing_up(const Setup& s, const std::string& from, const std:
   PlanOptions po;
   po.torque_limit = (std::getenv("UF") ? std::atof(std::getenv("UF")) : 0.7) * s.torque_limit;
   po.duration = s.options.plan_duration.value_or(s.nq <= 3 ? 2.0 : 3.0);
-  po.intervals = s.nq <= 3 ? 60 : 90;
-  p.plan = plan_trajectory(s.model, p.from, p.to, po);
+  po.intervals = s.nq <= 3 ? 100 : 140;
+  // A plan that does not converge within the torque available is tried again longer: a
+  // swing-up within less torque takes more swings, hence more time.
+  const double first = po.duration;
+  for (const double stretch : {1.0, 1.25, 1.5, 2.0}) {
+    po.duration = first * stretch;
+    p.plan = plan_trajectory(s.model, p.from, p.to, po);
+    if (p.plan.converged || s.options.plan_duration) break;
+  }
   if (!p.plan.converged)
     throw std::runtime_error("no trajectory from " + from + " to " + to + " (" + p.plan.status + "): " +
                              p.plan.diagnosis);
