@@ -20,6 +20,8 @@ struct Options {
   long counts = -1;
   std::string x0, csv, plot;
   std::string integrator = "cvode";
+  std::string from, to;
+  bool dt_given = false;
   bool json = false;
 };
 
@@ -77,7 +79,9 @@ int run(const Options& o) {
   const LoadedModel m = load_model(o.spec);
   const DynamicsModel& model = *m.model;
   ScenarioOptions so;
-  so.dt = o.dt;
+  so.dt = o.dt_given ? o.dt : default_sample_period(o.scenario, model);
+  if (!o.from.empty()) so.from = o.from;
+  if (!o.to.empty()) so.to = o.to;
   so.seed = o.seed;
   if (o.duration > 0) so.duration = o.duration;
   if (o.sensor_noise >= 0) so.sensor_noise = o.sensor_noise;
@@ -109,7 +113,7 @@ int run(const Options& o) {
   j["scenario"] = r.name;
   j["description"] = r.description;
   j["model"] = model.name();
-  j["dt"] = o.dt;
+  j["dt"] = so.dt;
   j["seed"] = o.seed;
   j["integrator"] = o.integrator;
   j["runs"] = nlohmann::json::array();
@@ -129,7 +133,7 @@ int run(const Options& o) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << r.name << ": " << r.description << "\nmodel " << model.name() << ", T = " << o.dt
+  std::cout << r.name << ": " << r.description << "\nmodel " << model.name() << ", T = " << so.dt
             << " s, seed " << o.seed << "\n\n";
   for (const auto& rj : j["runs"]) {
     std::cout << "  " << rj["label"].get<std::string>() << ": "
@@ -169,8 +173,12 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--list", o->list, "List the scenarios and exit");
   cmd->add_option("--duration", o->duration, "Simulated time, s (default: the scenario's)")
       ->check(finite_number(0, 1e5, true, "a duration in (0, 1e5] s"));
-  cmd->add_option("--dt", o->dt, "Sample period, s (default 0.01)")
+  CLI::Option* dt = cmd->add_option("--dt", o->dt, "Sample period, s (default 0.01; 0.005 for the planned "
+                                                    "swing-up of three or more links)")
       ->check(finite_number(0, 10, true, "a sample period in (0, 10] s"));
+  cmd->add_option("--from", o->from, "transition: start equilibrium (hanging, upright, down-up, ... or angles; "
+                                      "default hanging)");
+  cmd->add_option("--to", o->to, "transition: target equilibrium (default upright)");
   cmd->add_option("--seed", o->seed, "Random seed (default 1)");
   cmd->add_option("--sensor-noise", o->sensor_noise, "Sensor noise sigma_v, rad (replaces the scenario's)")
       ->check(finite_number(0, 10, false, "a standard deviation in [0, 10] rad"));
@@ -186,7 +194,8 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--csv", o->csv, "Write the log as CSV (one file per run: FILE_<run>.csv)");
   cmd->add_option("--plot", o->plot, "Draw the figure, FILE.svg or FILE.png (gnuplot)");
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
-  cmd->callback([o, cmd] {
+  cmd->callback([o, cmd, dt] {
+    o->dt_given = dt->count() > 0;
     exit_code() = run_guarded([o, cmd] {
       if (!o->list && o->spec.path.empty()) throw UsageError("SPEC: expected a spec file");
       (void)cmd;

@@ -8,6 +8,7 @@ endforeach()
 # guard and with assertions on (the guard reports through eigen_assert, which NDEBUG removes).
 file(GLOB_RECURSE FURUTA_RUNTIME_SOURCES_FOR_NOMALLOC CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/runtime/src/*.cpp)
+list(FILTER FURUTA_RUNTIME_SOURCES_FOR_NOMALLOC EXCLUDE REGEX "/src/planning/")  # furuta::planning
 furuta_add_gtest(estimator_nomalloc_test
   SOURCES estimator_nomalloc_test.cpp ${FURUTA_RUNTIME_SOURCES_FOR_NOMALLOC}
   LIBS Eigen3::Eigen furuta::furuta_single furuta::firmware_controller

@@ -86,6 +86,22 @@ TEST(Collocation, DoubleIntegratorMinimumEnergyIsTheClosedForm) {
   expect_bounds_and_ends(r, from, to, 1e300);
 }
 
+TEST(Collocation, ZeroFinalInputEndsAtTheEquilibriumInput) {
+  // Rest to rest with u_N = 0: the optimum under the extra condition costs more than the free
+  // one (12 d²/T³) and its last input is exactly 0.
+  DoubleIntegrator model;
+  PlanOptions o;
+  o.intervals = 20;
+  o.duration = 2.0;
+  o.zero_final_input = true;
+  const PlanResult r = plan_trajectory(model, Eigen::Vector2d(0, 0), Eigen::Vector2d(1.5, 0), o);
+  ASSERT_TRUE(r.converged) << r.status;
+  EXPECT_EQ(r.trajectory.u.back()[0], 0.0);
+  EXPECT_NE(r.trajectory.u.front()[0], 0.0);
+  EXPECT_GT(r.objective, 12 * 1.5 * 1.5 / 8.0 * (1 + 1e-6));
+  EXPECT_LE(r.max_defect, 1e-10);
+}
+
 TEST(Collocation, AGivenInitialGuessIsResampledAndUsedFirst) {
   // The 10-interval optimum as the guess of a 20-interval problem: converged from it (guess −1),
   // to the same closed form.
@@ -262,7 +278,6 @@ TEST(Collocation, TriplePendulumSwingsUpFromHanging) {
   PlanOptions o;
   o.torque_limit = 5.0;
   o.duration = 2.5;
-  o.intervals = 140;  // the final input's zero (zero_final_input) wants a finer grid than the double
   const SwingUp s = swing_up<furuta_triple::Model>(o);
   double xmax = 0;
   for (const auto& x : s.r.trajectory.x) xmax = std::max(xmax, x.lpNorm<Eigen::Infinity>());

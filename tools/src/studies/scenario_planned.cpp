@@ -1,6 +1,6 @@
 // The swing-up of two or more links, and the transitions between equilibria, by a planned
 // trajectory: direct collocation (furuta/runtime/planning/collocation.hpp) from one
-// equilibrium to another within 80 % of the torque limit (the rest is the feedback's), the
+// equilibrium to another within 70 % of the torque limit (the rest is the feedback's), the
 // plan resampled at the controller's period T (x_k = x(kT), u_k = u(kT + T/2), the average of
 // the planned input over the sample to second order), time-varying LQR along it with the
 // target's DARE as terminal cost (tvlqr.hpp), and the TrajectorySupervisor: track, catch,
@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "furuta/firmware/conventions.hpp"
@@ -21,15 +20,17 @@
 namespace furuta::scenario {
 namespace {
 
+// The share of the torque limit the plan may use; the rest is the feedback's.
+constexpr double kPlanTorqueShare = 0.7;
+
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-// Q on the tracking error: 10 on the angles, 1 on the rates; R = 1.
+// Q on the tracking error: 100 on the angles, 1 on the rates; R = 1 (measured on the double
+// and triple: 10 on the angles loses the triple's plan, 1000 gains nothing).
 MatrixXd tracking_weights(int nx) {
   VectorXd q(nx);
-  const double qa = std::getenv("QA") ? std::atof(std::getenv("QA")) : 100.0;
-  const double qr = std::getenv("QR") ? std::atof(std::getenv("QR")) : 1.0;
-  for (int i = 0; i < nx; ++i) q[i] = i % 2 == 0 ? qa : qr;
+  for (int i = 0; i < nx; ++i) q[i] = i % 2 == 0 ? 100.0 : 1.0;
   return q.asDiagonal();
 }
 
@@ -61,7 +62,8 @@ PlannedSwingUp plan_swing_up(const Setup& s, const std::string& from, const std:
   p.from = planning_equilibrium(s.model, from);
   p.to = planning_equilibrium(s.model, to);
   PlanOptions po;
-  po.torque_limit = (std::getenv("UF") ? std::atof(std::getenv("UF")) : 0.7) * s.torque_limit;
+  po.torque_limit = kPlanTorqueShare * s.torque_limit;
+  po.zero_final_input = true;  // the target's LQR takes over with no jump in the command
   po.duration = s.options.plan_duration.value_or(s.nq <= 3 ? 2.0 : 3.0);
   po.intervals = s.nq <= 3 ? 100 : 140;
   // A plan that does not converge within the torque available is tried again longer: a

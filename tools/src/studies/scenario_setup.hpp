@@ -92,7 +92,7 @@ struct PlannedSwingUp {
   LqrResult target_lqr;
   TrackingTables tables;
 };
-/// Plans from `from` to `to` (planning_equilibrium names) within 80 % of the torque limit and
+/// Plans from `from` to `to` (planning_equilibrium names) within 70 % of the torque limit and
 /// designs the tracking. @throws std::invalid_argument (no torque limit, bad names),
 /// std::runtime_error (no plan found, with IPOPT's diagnosis).
 PlannedSwingUp plan_swing_up(const Setup& s, const std::string& from, const std::string& to);

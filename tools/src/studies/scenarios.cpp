@@ -281,6 +281,11 @@ const std::vector<ScenarioInfo>& scenario_catalogue() {
   return list;
 }
 
+double default_sample_period(const std::string& name, const DynamicsModel& model) {
+  const bool planned = name == "transition" || (name == "swingup" && model.num_joints() > 2);
+  return planned && model.num_joints() > 3 ? 0.005 : 0.01;
+}
+
 ScenarioResult run_scenario(const std::string& name, const DynamicsModel& model,
                             const PlantSpec& spec, const ScenarioOptions& options) {
   for (const Entry& e : entries()) {

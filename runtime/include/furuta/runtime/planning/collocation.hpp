@@ -67,8 +67,8 @@ struct PlanOptions {
   double arm_limit = std::numeric_limits<double>::infinity();
   /// u_N = 0: the input ends at the target equilibrium's (0 at every named equilibrium, the
   /// arm's axis being vertical), so the LQR taking over at x_N holds it with no jump in the
-  /// command.
-  bool zero_final_input = true;
+  /// command (the planned swing-up sets it; it costs the triple's plan more iterations).
+  bool zero_final_input = false;
   PlanHessian hessian = PlanHessian::kFiniteDifference;
   double tol = 1e-10;             ///< IPOPT tol (and constr_viol_tol)
   int max_iterations = 500;       ///< per initial guess

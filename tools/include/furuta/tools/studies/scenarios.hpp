@@ -80,6 +80,11 @@ struct ScenarioInfo {
 /// The scenarios, in the thesis's order.
 const std::vector<ScenarioInfo>& scenario_catalogue();
 
+/// The sample period a scenario runs at unless told otherwise: 0.01 s (the thesis's), 0.005 s
+/// for the planned swing-up and transitions of three or more pendulum links (their tracking
+/// needs the faster loop: measured on the triple, 0.01 s loses the plan).
+double default_sample_period(const std::string& name, const DynamicsModel& model);
+
 /// Runs scenario `name` on `model` (nx = 2 nq states) with the sensors and actuator of
 /// `spec`. @throws std::invalid_argument for an unknown name, a model with fewer than two
 /// joints, or options of the wrong size (x0).
