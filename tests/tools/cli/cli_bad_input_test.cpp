@@ -238,9 +238,9 @@ TEST(BadInput, MessagesNameTheirCause) {
   const CliRun chain = furuta("chain --links 2 -o ''");
   EXPECT_EQ(chain.exit_code, 2);
   EXPECT_NE(chain.err.find("-o: expected a file name"), std::string::npos) << chain.err;
-  const CliRun swing = furuta("simulate '" + example("furuta_double") + "' --scenario swingup");
+  const CliRun swing = furuta("simulate '" + example("furuta_double") + "' --scenario transition --from sideways");
   EXPECT_EQ(swing.exit_code, 2) << swing.err;
-  EXPECT_NE(swing.err.find("--scenario swingup"), std::string::npos) << swing.err;
+  EXPECT_NE(swing.err.find("--scenario transition"), std::string::npos) << swing.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
   std::filesystem::remove_all(dir);
 }

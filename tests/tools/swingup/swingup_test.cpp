@@ -153,18 +153,26 @@ TEST(SwingUpSupervisor, RejectsWhatItCannotUse) {
             std::string::npos);
 }
 
-TEST(SwingUpScenario, IsForTheSinglePendulum) {
-  static const GeneratedModel<furuta_double::Model> double_model;
+TEST(SwingUpScenario, TwoOrMoreLinksArePlannedNotEnergyPumped) {
+  // The double's swingup is the planned one (planned_swingup_test.cpp has its outcomes): its
+  // figures are the plan's, and no energy-law figure (swings) appears.
+  furuta_double::Parameters p;
+  p.b2 = p.b3 = 0.001;  // bearings of lower friction: planned in about a second
+  const GeneratedModel<furuta_double::Model> double_model(p);
   const PlantSpec spec =
       to_plant_spec(load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/furuta_double.yaml"));
-  try {
-    run_scenario("swingup", double_model, spec);
-    ADD_FAILURE() << "no error for the double pendulum";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("swingup: the swing-up is designed for the single pendulum"),
-              std::string::npos)
-        << e.what();
-  }
+  ScenarioOptions o;
+  o.duration = 2.5;
+  o.integrator = PlantIntegrator::kExplicitRk;
+  o.sensor_noise = 0;
+  o.actuator_noise = 0;
+  o.counts_per_rev = 0;
+  const ScenarioResult r = run_scenario("swingup", double_model, spec, o);
+  EXPECT_TRUE(r.figures.count("plan_iterations"));
+  EXPECT_LE(r.figures.at("plan_max_defect_relative"), 1e-8);
+  ASSERT_EQ(r.runs.size(), 1u);
+  EXPECT_FALSE(r.runs[0].figures.count("swings"));
+  EXPECT_TRUE(r.runs[0].figures.count("catch_time"));
 }
 
 TEST(SwingUpScenario, CaughtWithinTenSecondsAndHeldAcrossSeeds) {
