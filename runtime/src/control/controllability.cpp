@@ -34,11 +34,11 @@ double sigma_min(const MatrixXcd& M) {
   return svd.singularValues()(svd.singularValues().size() - 1);
 }
 
-// The smallest PBH margin over the eigenvalues λ of (A, B) scaled by the positive diagonal D
-// (states) and S (inputs): A' = D⁻¹AD, B' = D⁻¹BS, margin σ_min([λI − A', B']) / ‖[A' B']‖₂.
-// t holds log₂ of the n entries of D, then the m of S.
-double scaled_min_margin(const MatrixXd& A, const MatrixXd& B, const Eigen::VectorXcd& lambdas,
-                         const Eigen::VectorXd& t) {
+// The PBH margin of the eigenvalue λ of (A, B) scaled by the positive diagonal D (states) and
+// S (inputs): A' = D⁻¹AD, B' = D⁻¹BS, margin σ_min([λI − A', B']) / ‖[A' B']‖₂ (λ is an
+// eigenvalue of A' too). t holds log₂ of the n entries of D, then the m of S.
+double scaled_margin(const ConstMatrixRef& A, const ConstMatrixRef& B, std::complex<double> lambda,
+                     const Eigen::VectorXd& t) {
   const Eigen::Index n = A.rows(), m = B.cols();
   MatrixXd AB(n, n + m);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -49,29 +49,24 @@ double scaled_min_margin(const MatrixXd& A, const MatrixXd& B, const Eigen::Vect
   if (!(norm > 0.0)) return 0.0;
   MatrixXcd M = AB.cast<std::complex<double>>();
   M.leftCols(n) = -M.leftCols(n);
-  double worst = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < lambdas.size(); ++i) {
-    M.leftCols(n).diagonal().array() += lambdas(i);
-    worst = std::min(worst, sigma_min(M) / norm);
-    M.leftCols(n).diagonal().array() -= lambdas(i);
-  }
-  return worst;
+  M.leftCols(n).diagonal().array() += lambda;
+  return sigma_min(M) / norm;
 }
 
-// max over D, S of scaled_min_margin (for one λ: the margin of that mode in its best units):
-// a pattern search on the log₂ scales from D = I, S = I with steps h = 4, 2, 1, …, 1/128 (a
-// factor 2^(1/128) ≈ 1.005 at the end). At each h, every coordinate is moved by ±h while
-// that improves; when none does, every pair of coordinates by (±h, ±h) — σ_min is not smooth
+// max over D, S of scaled_margin (the margin of the mode λ in its best units): a pattern
+// search on the log₂ scales from D = I, S = I with steps h = 4, 2, 1, …, 1/128 (a factor
+// 2^(1/128) ≈ 1.005 at the end). At each h, every coordinate is moved by ±h while that
+// improves; when none does, every pair of coordinates by (±h, ±h) — σ_min is not smooth
 // where singular values cross, and a ridge there can run diagonally. Scales stay in 2^±40.
-double best_scaled_margin(const MatrixXd& A, const MatrixXd& B, const Eigen::VectorXcd& lambdas) {
+double best_scaled_margin(const ConstMatrixRef& A, const ConstMatrixRef& B, std::complex<double> lambda) {
   const Eigen::Index k = A.rows() + B.cols();
   Eigen::VectorXd t = Eigen::VectorXd::Zero(k);
-  double best = scaled_min_margin(A, B, lambdas, t);
+  double best = scaled_margin(A, B, lambda, t);
   // Moves t by `step` (a few nonzero entries); keeps the move if it improves.
   auto try_move = [&](const Eigen::VectorXd& step) {
     const Eigen::VectorXd next = t + step;
     if (next.cwiseAbs().maxCoeff() > 40.0) return false;
-    const double v = scaled_min_margin(A, B, lambdas, next);
+    const double v = scaled_margin(A, B, lambda, next);
     if (!(v > best * (1 + 1e-12))) return false;
     best = v;
     t = next;
@@ -106,7 +101,6 @@ std::vector<PbhMode> pbh(const ConstMatrixRef& A, const ConstMatrixRef& B, doubl
   AB << A, B;
   const double scale = Eigen::JacobiSVD<MatrixXd>(AB).singularValues()(0);
   const Eigen::VectorXcd lambdas = Eigen::EigenSolver<MatrixXd>(A, false).eigenvalues();
-  const MatrixXd Ad = A, Bd = B;
   MatrixXcd M(n, n + m);
   M.rightCols(m) = B.cast<std::complex<double>>();
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -119,8 +113,7 @@ std::vector<PbhMode> pbh(const ConstMatrixRef& A, const ConstMatrixRef& B, doubl
     mode.margin = scale > 0.0 ? sigma_min(M) / scale : 0.0;
     mode.full_rank = mode.margin > tolerance;
     if (best_units)
-      mode.scaled_margin = m > 0 ? std::max(mode.margin, best_scaled_margin(Ad, Bd, lambdas.segment(i, 1)))
-                                 : mode.margin;
+      mode.scaled_margin = m > 0 ? std::max(mode.margin, best_scaled_margin(A, B, lambda)) : mode.margin;
     modes.push_back(mode);
   }
   return modes;
@@ -158,28 +151,34 @@ NumericalRank numerical_rank(const ConstMatrixRef& M, double tolerance) {
   return r;
 }
 
+namespace {
+
+// The argument checks of the public PBH functions, then pbh() on (A, B) or, for
+// observability, on (Aᵀ, Cᵀ).
+std::vector<PbhMode> checked_pbh(const char* who, const ConstMatrixRef& A, const ConstMatrixRef& BC,
+                                 bool controllability, double tolerance, bool best_units) {
+  check_pair(who, A, BC, controllability);
+  detail::require_finite(who, "A", A);
+  detail::require_finite(who, controllability ? "B" : "C", BC);
+  return controllability ? pbh(A, BC, tolerance, best_units)
+                         : pbh(A.transpose(), BC.transpose(), tolerance, best_units);
+}
+
+}  // namespace
+
 std::vector<PbhMode> pbh_controllability(const ConstMatrixRef& A, const ConstMatrixRef& B,
                                          double tolerance) {
-  check_pair("pbh_controllability", A, B, true);
-  detail::require_finite("pbh_controllability", "A", A);
-  detail::require_finite("pbh_controllability", "B", B);
-  return pbh(A, B, tolerance, false);
+  return checked_pbh("pbh_controllability", A, B, true, tolerance, false);
 }
 
 std::vector<PbhMode> pbh_controllability_in_best_units(const ConstMatrixRef& A, const ConstMatrixRef& B,
                                                        double tolerance) {
-  check_pair("pbh_controllability_in_best_units", A, B, true);
-  detail::require_finite("pbh_controllability_in_best_units", "A", A);
-  detail::require_finite("pbh_controllability_in_best_units", "B", B);
-  return pbh(A, B, tolerance, true);
+  return checked_pbh("pbh_controllability_in_best_units", A, B, true, tolerance, true);
 }
 
 std::vector<PbhMode> pbh_observability(const ConstMatrixRef& A, const ConstMatrixRef& C,
                                        double tolerance) {
-  check_pair("pbh_observability", A, C, false);
-  detail::require_finite("pbh_observability", "A", A);
-  detail::require_finite("pbh_observability", "C", C);
-  return pbh(A.transpose(), C.transpose(), tolerance, false);
+  return checked_pbh("pbh_observability", A, C, false, tolerance, false);
 }
 
 }  // namespace furuta
