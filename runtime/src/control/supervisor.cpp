@@ -25,6 +25,12 @@ int to_mode(firmware::Phase phase) {
 
 }  // namespace
 
+void check_supervisor_config(const std::string& who, const SupervisorConfig& c) {
+  if (!(c.catch_angle > 0) || !(c.catch_speed > 0) || c.smoothing_time < 0 || !(c.release_angle > c.catch_angle))
+    throw std::invalid_argument(who + ": expected catch angle and speed > 0, smoothing time >= 0 and "
+                                      "release angle > catch angle");
+}
+
 SwingUpSupervisor::SwingUpSupervisor(SwingUpLaw swing_up, Eigen::MatrixXd K,
                                      std::unique_ptr<StateEstimator> estimator, SupervisorConfig config)
     : swing_up_(std::move(swing_up)), K_(std::move(K)), estimator_(std::move(estimator)), config_(config) {
@@ -32,10 +38,7 @@ SwingUpSupervisor::SwingUpSupervisor(SwingUpLaw swing_up, Eigen::MatrixXd K,
   const int nx = estimator_->num_states();
   if (K_.rows() != 1 || K_.cols() != nx)
     throw std::invalid_argument("supervisor: K must be 1x" + std::to_string(nx));
-  if (!(config_.catch_angle > 0) || !(config_.catch_speed > 0) || config_.smoothing_time < 0 ||
-      !(config_.release_angle > config_.catch_angle))
-    throw std::invalid_argument("supervisor: expected catch angle and speed > 0, smoothing time >= 0 and "
-                                "release angle > catch angle");
+  check_supervisor_config("supervisor", config_);
   x_ref_ = Eigen::VectorXd::Zero(nx);
 }
 

@@ -43,10 +43,7 @@ TrajectorySupervisor::TrajectorySupervisor(TrackingTables tables, Eigen::VectorX
   if (!(tables_.sample_period > 0) || !std::isfinite(tables_.sample_period) || !(torque_limit_ > 0) ||
       !std::isfinite(torque_limit_))
     throw std::invalid_argument(std::string(who) + "expected a sample period and a torque limit > 0");
-  if (!(config_.catch_angle > 0) || !(config_.catch_speed > 0) || config_.smoothing_time < 0 ||
-      !(config_.release_angle > config_.catch_angle))
-    throw std::invalid_argument(std::string(who) + "expected catch angle and speed > 0, smoothing time >= 0 "
-                                "and release angle > catch angle");
+  check_supervisor_config("trajectory supervisor", config_);
   x_balance_ = x_target_;
 }
 

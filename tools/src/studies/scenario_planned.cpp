@@ -8,7 +8,6 @@
 // σ_v = 0.001 rad, σ_w = 0.01 N·m (or the options').
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "furuta/firmware/conventions.hpp"
@@ -109,34 +108,19 @@ ScenarioResult planned_scenario(const Setup& s, const std::string& from, const s
   r.figures["plan_max_abs_u"] = p.plan.max_abs_u;
   r.figures["plan_duration"] = p.plan.trajectory.duration();
   record_gain(r, p.target_lqr);
-  const ScenarioOptions& o = s.options;
-  struct Case {
-    std::string label;
-    double sv, sw;
-    long counts;
-  };
-  std::vector<Case> cases{{"ideal sensors", o.sensor_noise.value_or(0), o.actuator_noise.value_or(0),
-                           o.counts_per_rev.value_or(0)},
-                          {"", o.sensor_noise.value_or(0.001), o.actuator_noise.value_or(0.01),
-                           o.counts_per_rev.value_or(1024)}};
-  if (cases[0].sv == cases[1].sv && cases[0].sw == cases[1].sw && cases[0].counts == cases[1].counts)
-    cases.pop_back();
-  for (Case& c : cases)
-    if (c.sv != 0 || c.sw != 0 || c.counts != 0) {
-      char buf[128];
-      std::snprintf(buf, sizeof buf, "%s, sigma_v = %g rad, sigma_w = %g N m",
-                    c.counts > 0 ? (std::to_string(c.counts) + " counts").c_str() : "ideal encoders", c.sv, c.sw);
-      c.label = buf;
-    }
+  std::vector<SensorSetting> cases{with_options(s.options, {}), with_options(s.options, {0.001, 0.01, 1024})};
+  if (cases[0] == cases[1]) cases.pop_back();
   const double duration = s.duration(p.plan.trajectory.duration() + 6.0);
   const VectorXd x0 = s.x0(p.from);
   SummaryOptions summary = upright_summary(s);
-  for (const Case& c : cases) {
-    RunSpec run{c.label, o.plant_model ? o.plant_model : &s.model, c.sv, c.sw, c.counts, x0, duration, summary, {},
+  const ScenarioOptions& o = s.options;
+  for (const SensorSetting& c : cases) {
+    RunSpec run{sensor_label(c), o.plant_model ? o.plant_model : &s.model, c.sensor_noise, c.actuator_noise,
+                c.counts_per_rev, x0, duration, summary, {},
                 [&s, &p, &c](const Plant& plant) -> std::unique_ptr<Controller> {
-                  return std::make_unique<TrajectorySupervisor>(p.tables, p.to, p.target_lqr.K,
-                                                                make_ekf(s, plant, c.sv, c.sw, p.from),
-                                                                s.torque_limit);
+                  return std::make_unique<TrajectorySupervisor>(
+                      p.tables, p.to, p.target_lqr.K, make_ekf(s, plant, c.sensor_noise, c.actuator_noise, p.from),
+                      s.torque_limit);
                 }};
     ScenarioRun result = simulate(s, run);
     planned_figures(result, p.to);

@@ -3,6 +3,7 @@
 #include "furuta/firmware/conventions.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,6 +43,18 @@ Eigen::VectorXd linear_region_state(int nq) {
 
 LqrResult design_lqr(const Setup& s, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
   return dlqr(s.disc.Phi, s.disc.Gamma, Q, R);
+}
+
+SensorSetting with_options(const ScenarioOptions& o, const SensorSetting& fallback) {
+  return {o.sensor_noise.value_or(fallback.sensor_noise), o.actuator_noise.value_or(fallback.actuator_noise),
+          o.counts_per_rev.value_or(fallback.counts_per_rev)};
+}
+
+std::string sensor_label(const SensorSetting& s) {
+  if (s == SensorSetting{}) return "ideal sensors";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, ", sigma_v = %g rad, sigma_w = %g N m", s.sensor_noise, s.actuator_noise);
+  return (s.counts_per_rev > 0 ? std::to_string(s.counts_per_rev) + " counts" : std::string("ideal encoders")) + buf;
 }
 
 ScenarioRun simulate(const Setup& s, const RunSpec& r) {

@@ -43,6 +43,21 @@ Eigen::VectorXd linear_region_state(int nq);
 
 LqrResult design_lqr(const Setup& s, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
 
+/// The sensors of a run: σ_v (rad), σ_w (N·m), encoder counts (0 = ideal).
+struct SensorSetting {
+  double sensor_noise = 0, actuator_noise = 0;
+  long counts_per_rev = 0;
+  bool operator==(const SensorSetting& o) const {
+    return sensor_noise == o.sensor_noise && actuator_noise == o.actuator_noise && counts_per_rev == o.counts_per_rev;
+  }
+};
+/// `fallback` with each value the user gave (options: σ_v, σ_w, counts) in its place: an option
+/// applies to every run of a scenario.
+SensorSetting with_options(const ScenarioOptions& o, const SensorSetting& fallback);
+/// "ideal sensors", or "512 counts, sigma_v = 0.001 rad, sigma_w = 0.01 N m" ("ideal
+/// encoders, …" without quantisation).
+std::string sensor_label(const SensorSetting& s);
+
 /// What one run is made of.
 struct RunSpec {
   std::string label;

@@ -5,7 +5,6 @@
 // setting of every run.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "furuta/firmware/conventions.hpp"
 #include "furuta/runtime/control/supervisor.hpp"
@@ -74,34 +73,23 @@ ScenarioResult swing_up_scenario(const Setup& s) {
   struct Case {
     std::string law_name;
     SwingUpConfig law;
-    double sv, sw;
-    long counts;
+    SensorSetting sensors;
   };
-  const ScenarioOptions& o = s.options;
-  auto ideal = [&](const std::string& name, const SwingUpConfig& law) {
-    return Case{name, law, o.sensor_noise.value_or(0), o.actuator_noise.value_or(0), o.counts_per_rev.value_or(0)};
-  };
-  std::vector<Case> cases{
-      ideal("Astrom-Furuta", SwingUpConfig::astrom(s.torque_limit)),
-      {"Astrom-Furuta", SwingUpConfig::astrom(s.torque_limit), o.sensor_noise.value_or(0.001),
-       o.actuator_noise.value_or(0.01), o.counts_per_rev.value_or(512)},
-      ideal("thesis law", SwingUpConfig::thesis(s.torque_limit)),
-  };
-  if (cases[0].sv == cases[1].sv && cases[0].sw == cases[1].sw && cases[0].counts == cases[1].counts)
-    cases.erase(cases.begin() + 1);
-  auto label = [](const Case& c) {
-    if (c.sv == 0 && c.sw == 0 && c.counts == 0) return c.law_name + ", ideal sensors";
-    std::string l = c.law_name + ", " + (c.counts > 0 ? std::to_string(c.counts) + " counts" : "ideal encoders");
-    char buf[96];
-    std::snprintf(buf, sizeof buf, ", sigma_v = %g rad, sigma_w = %g N m", c.sv, c.sw);
-    return l + buf;
-  };
+  const SensorSetting ideal = with_options(s.options, {}),
+                      real = with_options(s.options, {0.001, 0.01, 512});
+  std::vector<Case> cases{{"Astrom-Furuta", SwingUpConfig::astrom(s.torque_limit), ideal},
+                          {"Astrom-Furuta", SwingUpConfig::astrom(s.torque_limit), real},
+                          {"thesis law", SwingUpConfig::thesis(s.torque_limit), ideal}};
+  if (ideal == real) cases.erase(cases.begin() + 1);
   const SummaryOptions summary = upright_summary(s);  // settling and "up" replaced below
   for (const Case& c : cases) {
-    RunSpec run{label(c), &s.model, c.sv, c.sw, c.counts, x0, s.duration(10), summary, {},
+    const SensorSetting& n = c.sensors;
+    RunSpec run{c.law_name + ", " + sensor_label(n), &s.model, n.sensor_noise, n.actuator_noise, n.counts_per_rev,
+                x0, s.duration(10), summary, {},
                 [&s, &c, &lqr, x0](const Plant& plant) -> std::unique_ptr<Controller> {
+                  const SensorSetting& n = c.sensors;
                   return std::make_unique<SwingUpSupervisor>(
-                      SwingUpLaw(s.model, c.law), lqr.K, make_ekf(s, plant, c.sv, c.sw, x0));
+                      SwingUpLaw(s.model, c.law), lqr.K, make_ekf(s, plant, n.sensor_noise, n.actuator_noise, x0));
                 }};
     ScenarioRun result = simulate(s, run);
     swing_up_figures(result);

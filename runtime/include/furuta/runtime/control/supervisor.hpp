@@ -21,6 +21,7 @@
 #include <Eigen/Dense>
 
 #include <memory>
+#include <string>
 
 #include "furuta/firmware/supervisor.hpp"
 #include "furuta/runtime/simulation/closed_loop.hpp"
@@ -35,6 +36,10 @@ enum SupervisorMode : int { kModeSwingUp = 2, kModeCatch = 3, kModeBalance = 4 }
 /// catch_angle (rad), catch_speed (rad/s, on every joint velocity), release_angle (rad,
 /// > catch_angle), smoothing_time (s, 0 = switch at once); defaults 0.1, 0.5, 0.3, 0.1.
 using SupervisorConfig = firmware::SupervisorConfig;
+
+/// @throws std::invalid_argument ("WHO: expected catch angle and speed > 0, …") unless the
+/// catch angle and speed are > 0, the smoothing time ≥ 0 and the release angle > the catch angle.
+void check_supervisor_config(const std::string& who, const SupervisorConfig& config);
 
 class SwingUpSupervisor final : public Controller {
  public:
