@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "furuta/firmware/conventions.hpp"
+#include "furuta/firmware/tracking.hpp"
 #include "furuta/runtime/simulation/simulation_log.hpp"
 
 namespace furuta {
@@ -43,9 +44,7 @@ SwingUpSupervisor::SwingUpSupervisor(SwingUpLaw swing_up, Eigen::MatrixXd K,
 }
 
 double SwingUpSupervisor::lqr(const Eigen::VectorXd& x) const {
-  Eigen::VectorXd e = x - x_ref_;
-  for (int i = firmware::kLinkAngle; i < e.size(); i += 2) e[i] = wrap_angle(e[i]);
-  return -(K_ * e)(0);
+  return firmware::feedback(K_.data(), x.data(), x_ref_.data(), 0.0, static_cast<int>(x.size()));
 }
 
 ControlOutput SwingUpSupervisor::update(double t, const Eigen::VectorXd& y) {

@@ -42,6 +42,7 @@
 #include "state.hpp"
 #include "supervisor.hpp"
 #include "swingup.hpp"
+#include "tracking.hpp"
 
 namespace furuta {
 namespace firmware {
@@ -69,15 +70,7 @@ struct Controller {
   }
 
   /// u_LQR = −K (x̂ − x_ref), pendulum angle errors wrapped, summed in state order.
-  static S lqr(const State& c) noexcept {
-    S u = 0;
-    for (int i = 0; i < NX; ++i) {
-      S e = c.x_hat[i] - c.x_ref[i];
-      if (i % 2 == 0 && i > kArmAngle) e = wrap(e);
-      u -= C::kK[i] * e;
-    }
-    return u;
-  }
+  static S lqr(const State& c) noexcept { return feedback(C::kK, c.x_hat, c.x_ref, S(0), NX); }
 
   static Command make_command(S u, const State& c, std::uint8_t faults) noexcept {
     if (!std::isfinite(u)) u = 0;
