@@ -9,8 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "furuta/modeler/expression_parser.hpp"
 #include "furuta/modeler/spec_yaml.hpp"
+#include "yaml_number.hpp"
 
 namespace furuta {
 namespace {
@@ -117,21 +117,9 @@ class Reader {
 
  private:
   double number(const YAML::Node& node, const std::string& key) {
-    const SourceLocation at = ctx_.content_at(node);
-    if (!node.IsScalar()) ctx_.fail(ctx_.at(node), key, "a number", detail::describe(node));
-    try {
-      const detail::ParsedExpr p = detail::parse_expression(node.Scalar(), detail::ExprSymbols{});
-      const GiNaC::ex v = p.value.evalf();
-      if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
-        const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-        if (!std::isfinite(d)) ctx_.fail(at, key, "a finite number", detail::describe(node));
-        numbers_.push_back({d, at, key, detail::describe(node)});
-        return d;
-      }
-    } catch (const detail::ExprError& e) {
-      ctx_.fail(YamlContext::shifted(at, e.offset), key, e.expected, e.found);
-    }
-    ctx_.fail(at, key, "a real number", detail::describe(node));
+    const double d = detail::yaml_number(ctx_, node, key);
+    numbers_.push_back({d, ctx_.content_at(node), key, detail::describe(node)});
+    return d;
   }
   double value(const YamlMap& m, const std::string& key, double fallback, double min, bool strict) {
     const YamlEntry* e = m.find(key);

@@ -117,13 +117,7 @@ PlannedSwingUp design(const Setup& s, const VectorXd& from, const VectorXd& to, 
 ScenarioRun planned_run(const Setup& s, const PlannedSwingUp& p, const SensorSetting& c, std::uint64_t seed,
                         const DynamicsModel& plant_model, double duration, const std::string& label) {
   RunSpec run{label, &plant_model, c.sensor_noise, c.actuator_noise, c.counts_per_rev, s.x0(p.from), duration,
-              upright_summary(s), {},
-              [&s, &p, &c](const Plant& plant) -> std::unique_ptr<Controller> {
-                return std::make_unique<TrajectorySupervisor>(
-                    p.tables, p.to, p.target_lqr.K,
-                    make_ekf(s, plant, c.sensor_noise, c.actuator_noise, p.from, p.acceleration_noise),
-                    s.torque_limit);
-              }};
+              upright_summary(s), {}, planned_controller(s, p, c.sensor_noise, c.actuator_noise)};
   ScenarioRun result = simulate(s, run, seed);
   planned_figures(result, p.to);
   return result;
@@ -145,6 +139,15 @@ int screen(const Setup& s, const PlannedSwingUp& p) {
 }
 
 }  // namespace
+
+std::function<std::unique_ptr<Controller>(const Plant&)> planned_controller(const Setup& s, const PlannedSwingUp& p,
+                                                                            double sensor_noise, double actuator_noise) {
+  return [&s, &p, sensor_noise, actuator_noise](const Plant& plant) -> std::unique_ptr<Controller> {
+    return std::make_unique<TrajectorySupervisor>(
+        p.tables, p.to, p.target_lqr.K, make_ekf(s, plant, sensor_noise, actuator_noise, p.from, p.acceleration_noise),
+        s.torque_limit);
+  };
+}
 
 PlannedSwingUp plan_swing_up(const Setup& s, const std::string& from, const std::string& to) {
   if (!(s.torque_limit > 0)) throw std::invalid_argument("the planned swing-up needs a torque limit in the spec");

@@ -10,6 +10,7 @@
 #include "furuta/runtime/control/controllers.hpp"
 #include "furuta/runtime/control/linearize.hpp"
 #include "furuta/runtime/control/lqr.hpp"
+#include "furuta/runtime/control/swingup.hpp"
 #include "furuta/runtime/control/trajectory_supervisor.hpp"
 #include "furuta/runtime/planning/collocation.hpp"
 #include "furuta/runtime/simulation/plant.hpp"
@@ -89,6 +90,13 @@ std::function<std::unique_ptr<Controller>(const Plant&)> lqr_ekf(const Setup& s,
                                                                  double sensor_noise,
                                                                  double actuator_noise);
 
+/// The single pendulum's swing-up (thesis §2.4): the Åström–Furuta law within the spec's
+/// torque limit, the switch to the LQR gain K, on the EKF started at x_est0.
+std::function<std::unique_ptr<Controller>(const Plant&)> swing_up_controller(const Setup& s, const SwingUpConfig& law,
+                                                                             const Eigen::MatrixXd& K, double sensor_noise,
+                                                                             double actuator_noise,
+                                                                             const Eigen::VectorXd& x_est0);
+
 /// Summary criteria for regulation about upright: settled within 0.02 rad on the angles and
 /// 0.2 rad/s on the velocities; stayed up = the pendulum links never beyond 0.5 rad.
 SummaryOptions upright_summary(const Setup& s);
@@ -120,6 +128,10 @@ struct PlannedSwingUp {
 /// caught and held; failing that, the plan that held most runs. @throws std::invalid_argument (no torque limit, bad names),
 /// std::runtime_error (no plan found, with IPOPT's diagnosis).
 PlannedSwingUp plan_swing_up(const Setup& s, const std::string& from, const std::string& to);
+/// The planned controller of `p` (TrajectorySupervisor: track, catch, balance, released) on the
+/// EKF from p.from with p's acceleration noise, torque limited by the spec. `p` must outlive it.
+std::function<std::unique_ptr<Controller>(const Plant&)> planned_controller(const Setup& s, const PlannedSwingUp& p,
+                                                                            double sensor_noise, double actuator_noise);
 /// The planned swing-up (or transition) scenario: runs with ideal and real sensors.
 ScenarioResult planned_scenario(const Setup& s, const std::string& from, const std::string& to);
 

@@ -56,6 +56,16 @@ void swing_up_figures(ScenarioRun& run) {
 
 }  // namespace
 
+std::function<std::unique_ptr<Controller>(const Plant&)> swing_up_controller(const Setup& s, const SwingUpConfig& law,
+                                                                             const Eigen::MatrixXd& K, double sensor_noise,
+                                                                             double actuator_noise,
+                                                                             const Eigen::VectorXd& x_est0) {
+  return [&s, law, K, sensor_noise, actuator_noise, x_est0](const Plant& plant) -> std::unique_ptr<Controller> {
+    return std::make_unique<SwingUpSupervisor>(SwingUpLaw(s.model, law), K,
+                                               make_ekf(s, plant, sensor_noise, actuator_noise, x_est0));
+  };
+}
+
 ScenarioResult swing_up_scenario(const Setup& s) {
   if (s.nu != 1) throw std::invalid_argument("swingup: the swing-up drives one actuated joint");
   // Two or more links: no energy law generalises; the swing-up is planned.
@@ -86,11 +96,7 @@ ScenarioResult swing_up_scenario(const Setup& s) {
     const SensorSetting& n = c.sensors;
     RunSpec run{c.law_name + ", " + sensor_label(n), &s.model, n.sensor_noise, n.actuator_noise, n.counts_per_rev,
                 x0, s.duration(10), summary, {},
-                [&s, &c, &lqr, x0](const Plant& plant) -> std::unique_ptr<Controller> {
-                  const SensorSetting& n = c.sensors;
-                  return std::make_unique<SwingUpSupervisor>(
-                      SwingUpLaw(s.model, c.law), lqr.K, make_ekf(s, plant, n.sensor_noise, n.actuator_noise, x0));
-                }};
+                swing_up_controller(s, c.law, lqr.K, n.sensor_noise, n.actuator_noise, x0)};
     ScenarioRun result = simulate(s, run);
     swing_up_figures(result);
     r.runs.push_back(std::move(result));
