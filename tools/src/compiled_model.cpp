@@ -1,14 +1,9 @@
 #include "compiled_model.hpp"
 
-#include <dlfcn.h>
-
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
+#include <vector>
 
 #include "furuta/modeler/emit_cpp.hpp"
-#include "run_process.hpp"
 
 #ifndef FURUTA_CXX_COMPILER
 #define FURUTA_CXX_COMPILER "c++"
@@ -16,19 +11,6 @@
 
 namespace furuta {
 namespace {
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // One extern "C" entry point per kernel, ns_<kernel>(in, out), with the default Parameters
 // of namespace ns.
@@ -49,14 +31,11 @@ std::string shim(const std::string& ns) {
   return s + "}\n";
 }
 
-CompiledFunctions load(void* h, const std::string& ns) {
+CompiledFunctions load(const SharedLibrary& library, const std::string& ns) {
   CompiledFunctions f;
-  for (const KernelInfo& k : kernel_table()) {
-    const std::string name = ns + "_" + k.name;
-    void* sym = dlsym(h, name.c_str());
-    if (!sym) throw std::runtime_error("compiled model: missing symbol " + name);
-    f.kernels[static_cast<int>(k.id)] = reinterpret_cast<CompiledKernel>(sym);
-  }
+  for (const KernelInfo& k : kernel_table())
+    f.kernels[static_cast<int>(k.id)] =
+        reinterpret_cast<CompiledKernel>(library.symbol(ns + "_" + k.name));
   return f;
 }
 
@@ -77,27 +56,19 @@ CompiledModel::CompiledModel(const ModelSpec& spec, const ModelSpec& frictionles
     EmitOptions o;
     o.basename = ns;
     const GeneratedFiles files = generate_cpp(*s, o);
-    write_file(dir + "/" + files.header_name, files.header);
-    write_file(dir + "/" + files.source_name, files.source);
-    write_file(dir + "/" + ns + "_shim.cpp", shim(ns));
+    write_text_file(dir + "/" + files.header_name, files.header);
+    write_text_file(dir + "/" + files.source_name, files.source);
+    write_text_file(dir + "/" + ns + "_shim.cpp", shim(ns));
     argv.push_back(dir + "/" + files.source_name);
     argv.push_back(dir + "/" + ns + "_shim.cpp");
   }
   // Run without a shell: no character of the compiler's name or of `dir` is interpreted.
-  command_ = shell_command(argv);
-  const int status = run_process(argv, log);
-  diagnostics_ = read_file(log);
-  if (status != 0)
-    throw std::runtime_error("compiling the generated code failed (exit status " +
-                             std::to_string(status) + "):\n" + command_ + "\n" + diagnostics_);
-  handle_ = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle_) throw std::runtime_error(std::string("cannot load the compiled model: ") + dlerror());
-  model_ = load(handle_, a);
-  frictionless_ = load(handle_, b);
-}
-
-CompiledModel::~CompiledModel() {
-  if (handle_) dlclose(handle_);
+  const CompilerRun run = run_compiler(argv, log);
+  command_ = run.command;
+  diagnostics_ = run.diagnostics;
+  library_ = std::make_unique<SharedLibrary>(lib);
+  model_ = load(*library_, a);
+  frictionless_ = load(*library_, b);
 }
 
 }  // namespace furuta

@@ -6,10 +6,13 @@
 
 #include <array>
 #include <initializer_list>
+#include <memory>
 #include <string>
 
 #include "furuta/modeler/kernel_table.hpp"
 #include "furuta/modeler/spec.hpp"
+#include "furuta/tools/compiled_dynamics_model.hpp"  // default_compiler
+#include "shared_library.hpp"
 
 namespace furuta {
 
@@ -59,7 +62,6 @@ class CompiledModel {
   /// when compilation fails.
   CompiledModel(const ModelSpec& spec, const ModelSpec& frictionless, const std::string& compiler,
                 const std::string& dir);
-  ~CompiledModel();
   CompiledModel(const CompiledModel&) = delete;
   CompiledModel& operator=(const CompiledModel&) = delete;
 
@@ -70,12 +72,9 @@ class CompiledModel {
   const std::string& command() const { return command_; }
 
  private:
-  void* handle_ = nullptr;
+  std::unique_ptr<SharedLibrary> library_;
   CompiledFunctions model_, frictionless_;
   std::string diagnostics_, command_;
 };
-
-/// The compiler verify uses by default: $CXX if set, else the one furuta was built with.
-std::string default_compiler();
 
 }  // namespace furuta

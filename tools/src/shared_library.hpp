@@ -1,0 +1,63 @@
+// Generated code built by the host C++ compiler into a shared library and loaded (private
+// to the tools library): what `furuta verify` (compiled_model.cpp) and CompiledModelLibrary
+// (compiled_dynamics_model.cpp) have in common.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace furuta {
+
+/// Writes `text` to `path` (created or truncated); throws std::runtime_error naming the path
+/// when it cannot.
+void write_text_file(const std::string& path, const std::string& text);
+
+/// The bytes of `path` ("" when it cannot be read).
+std::string read_text_file(const std::string& path);
+
+/// A fresh private directory (mkdtemp: mode 0700) under the system's temporary directory,
+/// named `prefix` followed by six random characters; removed with everything in it by the
+/// destructor. Throws std::runtime_error when it cannot be created.
+class TemporaryDirectory {
+ public:
+  explicit TemporaryDirectory(const std::string& prefix);
+  ~TemporaryDirectory();
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// What one compiler run printed, and its command line (quoted for a POSIX shell).
+struct CompilerRun {
+  std::string command, diagnostics;
+};
+
+/// Runs the compiler command `argv` (argv[0] the compiler, run without a shell:
+/// run_process.hpp) with its output into the file `log`. Returns the command and the output.
+/// @throws std::runtime_error "compiling the generated code failed (exit status N):" with
+///         the command line and the compiler's output when it exits non-zero, or naming the
+///         compiler when it cannot be started.
+CompilerRun run_compiler(const std::vector<std::string>& argv, const std::string& log);
+
+/// A loaded shared library (dlopen, RTLD_NOW | RTLD_LOCAL: its symbols do not clash with
+/// those of another library loaded the same way); dlclose in the destructor. The file may be
+/// removed once loaded: the mapping stays valid.
+class SharedLibrary {
+ public:
+  /// Throws std::runtime_error with dlerror()'s text when it cannot be loaded.
+  explicit SharedLibrary(const std::string& path);
+  ~SharedLibrary();
+  SharedLibrary(const SharedLibrary&) = delete;
+  SharedLibrary& operator=(const SharedLibrary&) = delete;
+
+  /// The address of the symbol `name`; throws std::runtime_error when there is none.
+  void* symbol(const std::string& name) const;
+
+ private:
+  void* handle_ = nullptr;
+};
+
+}  // namespace furuta
