@@ -6,6 +6,10 @@ target_compile_options(single_fw_controller PRIVATE -Wall -Wextra -Wpedantic -We
 furuta_add_gtest(controller_sil_test SOURCES controller_sil_test.cpp
                  LIBS single_fw_controller furuta::furuta_single furuta::tools)
 furuta_add_gtest(controller_config_test SOURCES controller_config_test.cpp LIBS furuta::tools)
+# The same export compiled and loaded at run time (ExportedControllerLibrary) against it bit
+# for bit; a double export and the double pendulum's planned controller loaded likewise.
+furuta_add_gtest(exported_controller_test SOURCES exported_controller_test.cpp
+                 LIBS single_fw_controller furuta::furuta_single furuta::tools)
 
 # The same controller with the rig's "motor off on leaving the window", in double.
 furuta_add_model(single_fw_controller_off SPEC ${PROJECT_SOURCE_DIR}/examples/furuta_single.yaml
