@@ -107,8 +107,19 @@ std::string self_path() {
   return ec ? std::string("furuta") : p.string();
 }
 
+// The study; a file that cannot be read is bad input too (exit 2).
+sweep::Study load(const std::string& path) {
+  try {
+    return sweep::load_study(path);
+  } catch (const SpecError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+}
+
 int run(const Options& o) {
-  const sweep::Study study = sweep::load_study(o.study);
+  const sweep::Study study = load(o.study);
   const std::string dir = o.dir.empty() ? study.name : o.dir;
   const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   if (o.slurm) {

@@ -51,7 +51,9 @@ TEST(SweepKnownAnswer, SuccessFallsFromAllToNoneAcrossTheTorqueLimit) {
   double last = 0;
   for (const auto& [limit, c] : by_limit) {
     const double rate = double(c.first) / c.second;
-    if (limit < needed) EXPECT_EQ(c.first, 0) << "limit " << limit << " below " << needed;
+    if (limit < needed) {
+      EXPECT_EQ(c.first, 0) << "limit " << limit << " below " << needed;
+    }
     EXPECT_GE(rate, last - 1.0 / 8 - 1e-12) << "limit " << limit;
     last = rate;
   }

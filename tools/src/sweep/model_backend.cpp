@@ -1,6 +1,10 @@
 #include "sweep/model_backend.hpp"
 
+#include "furuta/tools/compiled_dynamics_model.hpp"
 #include "furuta/tools/program_model.hpp"
+
+#include <map>
+#include <mutex>
 
 namespace furuta::sweep {
 namespace {
@@ -19,10 +23,29 @@ class Holder final : public ParametricModel {
   std::string backend_;
 };
 
+// One compile per spec (its bytes and overrides) in a process: studies of the same spec share
+// the library (each model keeps its own parameters).
+std::shared_ptr<const CompiledModelLibrary> compiled_library(const ModelSpec& spec) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const CompiledModelLibrary>> cache;
+  std::string key = spec.source_path + '\0' + spec.source_text;
+  for (const std::string& o : spec.overrides) key += '\0' + o;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = cache[key];
+  if (!slot) slot = CompiledModelLibrary::compile(spec);
+  return slot;
+}
+
 }  // namespace
 
 std::unique_ptr<ParametricModel> make_parametric_model(const ModelSpec& spec, ModelBackend backend) {
-  (void)backend;
+  if (backend != ModelBackend::kInterpreted) {
+    try {
+      return std::make_unique<Holder<CompiledDynamicsModel>>(CompiledDynamicsModel(compiled_library(spec)), "compiled");
+    } catch (const std::runtime_error&) {
+      if (backend == ModelBackend::kCompiled) throw;
+    }
+  }
   return std::make_unique<Holder<ProgramModel>>(make_program_model(spec), "interpreted");
 }
 

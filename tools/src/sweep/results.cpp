@@ -17,10 +17,15 @@
 namespace furuta::sweep {
 namespace {
 
+// The shortest of %.15g, %.16g, %.17g that reads back as v: exact, and 0.1 rather than
+// 0.10000000000000001.
 std::string num(double v) {
   if (std::isnan(v)) return "nan";
   char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    if (std::strtod(b, nullptr) == v) break;
+  }
   return b;
 }
 

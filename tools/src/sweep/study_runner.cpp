@@ -9,10 +9,12 @@
 #include <optional>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 #include "furuta/firmware/conventions.hpp"
 #include "furuta/runtime/control/supervisor.hpp"
 #include "furuta/runtime/planning/collocation.hpp"
+#include "furuta/tools/exported_controller.hpp"
 #include "furuta/tools/plant_from_spec.hpp"
 #include "furuta/tools/program_model.hpp"
 #include "furuta/tools/studies/thesis_defaults.hpp"
@@ -34,6 +36,7 @@ struct Design {
   scenario::Setup setup;
   MatrixXd K;
   std::optional<scenario::PlannedSwingUp> planned;
+  std::shared_ptr<const ExportedControllerLibrary> exported;
 };
 
 }  // namespace
@@ -45,17 +48,20 @@ struct StudyRunner::Impl {
   std::vector<std::string> parameters;  // every parameter an axis sets
   std::vector<double> nominal_values;   // their spec values
   mutable std::mutex mutex;
-  mutable std::map<std::pair<double, double>, std::shared_ptr<const Design>> designs;
+  mutable std::map<std::tuple<double, double, long>, std::shared_ptr<const Design>> designs;
 
   double default_torque_limit() const {
     if (study.torque_limit) return *study.torque_limit;
     return plant_spec.actuator ? plant_spec.actuator->torque_limit : 0.0;
   }
 
-  // The design for (T, torque limit), made once (the planned swing-up plans and screens: seconds).
-  std::shared_ptr<const Design> design(double dt, double torque_limit) const {
+  // The design for (T, torque limit, counts), made once (the planned swing-up plans and
+  // screens, the exported controller is generated and compiled: seconds). Only the exported
+  // controller depends on the counts (its constants hold them); counts < 0 = the spec's.
+  std::shared_ptr<const Design> design(double dt, double torque_limit, long counts) const {
     std::lock_guard<std::mutex> lock(mutex);
-    auto& slot = designs[{dt, torque_limit}];
+    if (study.controller != ControllerKind::kExported) counts = -1;
+    auto& slot = designs[{dt, torque_limit, counts}];
     if (slot) return slot;
     PlantSpec spec = plant_spec;
     if (spec.actuator) spec.actuator->torque_limit = torque_limit;
@@ -63,7 +69,20 @@ struct StudyRunner::Impl {
     o.dt = dt;
     auto d = std::make_shared<Design>(nominal->model(), spec, o);
     const int nq = d->setup.nq;
-    if (study.controller == ControllerKind::kSwingUp && nq > 2) {
+    if (study.controller == ControllerKind::kExported) {
+      // The spec and config as exported for this run's rig: its sample period, torque limit
+      // and encoders (GiNaC is used here only, under the lock).
+      ModelSpec s = study.spec;
+      if (s.actuator) {
+        s.actuator->torque_limit.value = GiNaC::numeric(torque_limit);
+        s.actuator->torque_limit.text = std::to_string(torque_limit);
+      }
+      if (counts >= 0)
+        for (Sensor& sensor : s.sensors) sensor.counts_per_rev = counts;
+      ControllerConfig c = study.config;
+      c.sample_period = dt;
+      d->exported = ExportedControllerLibrary::compile(s, c);
+    } else if (study.controller == ControllerKind::kSwingUp && nq > 2) {
       d->planned = scenario::plan_swing_up(d->setup, "hanging", "upright");
     } else {
       const MatrixXd Q = study.q_diag.empty() ? thesis_state_weights(nq, false)
@@ -154,9 +173,9 @@ class WorkerImpl final : public StudyRunner::Worker {
           break;
       }
     }
-    const std::shared_ptr<const Design> d = r_.design(dt, torque);
+    const std::shared_ptr<const Design> d = r_.design(dt, torque, counts.value_or(-1));
     const scenario::Setup& setup = d->setup;
-    const bool swing = s.controller == ControllerKind::kSwingUp;
+    const bool swing = s.controller != ControllerKind::kBalance;
     VectorXd start;
     if (s.initial_state) {
       start = *s.initial_state;
@@ -177,7 +196,8 @@ class WorkerImpl final : public StudyRunner::Worker {
     c.seed = p.seed;
     Plant plant(plant_model_->model(), setup.spec, c);
     std::function<std::unique_ptr<Controller>(const Plant&)> make;
-    if (d->planned) make = scenario::planned_controller(setup, *d->planned, sv, sw);
+    if (d->exported) make = [&d](const Plant&) -> std::unique_ptr<Controller> { return d->exported->make_controller(); };
+    else if (d->planned) make = scenario::planned_controller(setup, *d->planned, sv, sw);
     else if (swing) make = scenario::swing_up_controller(setup, SwingUpConfig::astrom(torque), d->K, sv, sw, start);
     else make = scenario::lqr_ekf(setup, d->K, sv, sw);
     std::unique_ptr<Controller> controller = make(plant);
@@ -206,13 +226,18 @@ StudyRunner::StudyRunner(const Study& study, ModelBackend backend) : impl_(std::
   if (study.controller == ControllerKind::kSwingUp && !(r.default_torque_limit() > 0))
     throw SpecError(SourceLocation{study.source_path, 1, 1}, "controller",
                     "a torque limit for the swing-up (the spec's actuator or actuator.torque_limit)", "none");
-  if (study.controller == ControllerKind::kExported)
-    throw SpecError(SourceLocation{study.source_path, 1, 1}, "controller", "balance or swingup", "exported");
-  for (const Axis& a : study.axes)
+  // A parameter an axis sets must enter the dynamics: the interpreted program knows which do.
+  std::unique_ptr<ParametricModel> check;
+  for (const Axis& a : study.axes) {
+    if (study.controller == ControllerKind::kExported && a.target == AxisTarget::kCounts)
+      for (double c : a.values)
+        if (c == 0) throw SpecError(a.where, "values", "encoder counts > 0 (the exported controller reads counts)", "0");
     for (const std::string& name : a.parameters) {
       const double v = study.spec.evaluate(study.spec.find_parameter(name)->value);
+      if (!check) check = r.nominal->backend() == "interpreted" ? r.nominal->clone()
+                                                                 : make_parametric_model(study.spec, ModelBackend::kInterpreted);
       try {
-        r.nominal->set(name, v);
+        check->set(name, v);
       } catch (const std::invalid_argument&) {
         throw SpecError(a.where, "set", "a parameter of the dynamics (" + name +
                         " does not enter them; the sensors' and actuator's have axes of their own: counts, torque_limit)",
@@ -221,8 +246,10 @@ StudyRunner::StudyRunner(const Study& study, ModelBackend backend) : impl_(std::
       r.parameters.push_back(name);
       r.nominal_values.push_back(v);
     }
-  // The nominal design, made now so that a failure (no plan) is reported before any run.
-  r.design(study.sample_period, r.default_torque_limit());
+  }
+  // The nominal design, made now so that a failure (no plan, a compile error) is reported
+  // before any run.
+  r.design(study.sample_period, r.default_torque_limit(), study.counts.value_or(-1));
 }
 
 StudyRunner::~StudyRunner() = default;

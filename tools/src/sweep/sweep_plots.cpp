@@ -158,6 +158,7 @@ std::string times(const Study& s, const std::vector<RunRow>& rows, const std::st
   for (double t : all) gp << t << "\n";
   gp << "EOD\n";
   gp << "set title 'Histogram'\nset xlabel '" << what << " [s]'\nset ylabel 'runs'\nunset key\nset style fill solid 0.6\n"
+     << "set boxwidth " << width << " absolute\n"
      << "bin(x) = " << width << " * (floor(x / " << width << ") + 0.5)\n"
      << "plot $all using (bin($1)):(1) smooth frequency with boxes lc rgb '#2166ac'\n";
   gp << "set title 'Reached by t, per " << (xi >= 0 ? s.plot.x : std::string("study")) << "'\nset ylabel 'fraction of runs'\n"

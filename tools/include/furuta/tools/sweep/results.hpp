@@ -9,8 +9,9 @@
 //   max_abs_u, max_abs_u_applied                N·m
 //   rms_est_angles, rms_est_rates               rad, rad/s
 //   final_<state>                               x at the end (rad, rad/s)
-// Numbers are written with 17 significant digits (%.17g), so a double read back is the double
-// written and a row's text is the same wherever it was computed.
+// Numbers are written with the fewest of 15, 16 or 17 significant digits that read back as the
+// same double, so a value read back is the value written and a row's text is the same wherever
+// it was computed.
 //
 // summary.csv: one row per point: point, the axis values, runs, successes, success_rate,
 // wilson_low, wilson_high (the Wilson score interval at 95 %, z = 1.959964), and the medians
