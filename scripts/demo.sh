@@ -28,6 +28,10 @@ echo
 echo "== furuta simulate examples/furuta_single.yaml --scenario swingup"
 "$furuta" simulate "$spec" --scenario swingup --csv "$root/out/swingup.csv" --plot "$root/out/swingup.png"
 echo
+echo "== furuta sweep examples/sweeps/single_encoders_noise_mass.yaml -o out/single_sweep"
+rm -rf "$root/out/single_sweep"
+"$furuta" sweep "$root/examples/sweeps/single_encoders_noise_mass.yaml" -o "$root/out/single_sweep"
+echo
 echo "== furuta generate examples/furuta_single.yaml --controller -o out/controller"
 "$furuta" generate "$spec" --controller -o "$root/out/controller"
 echo

@@ -14,8 +14,8 @@ seeds: 8
 sensors: {noise: 0.001, counts: 512}
 actuator: {noise: 0.01}
 axes:
-  - {set: counts, values: [32, 64, 128, 256, 512, 4096]}
-  - {set: sensor_noise, values: [0.001, 0.003, 0.01, 0.03, 0.1, 0.3]}
+  - {set: counts, values: [32, 48, 64, 128, 512, 4096]}
+  - {set: sensor_noise, values: [0.001, 0.01, 0.02, 0.03, 0.05, 0.07]}
   - {set: [m1, m2], name: mass_error, as: relative, values: [-0.1, 0, 0.1]}
 success:
   band: 0.1      # rad: the pendulum within 0.1 rad of upright ...

@@ -201,8 +201,18 @@ class WorkerImpl final : public StudyRunner::Worker {
     else if (swing) make = scenario::swing_up_controller(setup, SwingUpConfig::astrom(torque), d->K, sv, sw, start);
     else make = scenario::lqr_ekf(setup, d->K, sv, sw);
     std::unique_ptr<Controller> controller = make(plant);
-    const SimulationLog log = run_closed_loop(plant, *controller, start, s.duration);
-    evaluate(s, log, !swing, o);
+    try {
+      const SimulationLog log = run_closed_loop(plant, *controller, start, s.duration);
+      evaluate(s, log, !swing, o);
+    } catch (const std::invalid_argument&) {
+      // The controller refused its own numbers (an estimate gone non-finite, e.g. an EKF fed
+      // readings far noisier than it was told): the run failed where it stood.
+      o = RunOutcome{};
+      o.run = p;
+      o.catch_time = o.settling_time = o.max_abs_u = o.max_abs_u_applied = NAN;
+      o.rms_est_angles = o.rms_est_rates = NAN;
+      o.final_state = plant.state();
+    }
     return o;
   }
 

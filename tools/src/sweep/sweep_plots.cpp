@@ -93,8 +93,15 @@ std::string success_map(const Study& s, const std::vector<RunRow>& rows, const s
     c.first += r.success;
     c.second += 1;
   }
+  // Cells of equal size say their rate; otherwise successes/runs.
+  long cell_n = -1;
+  bool same_n = true;
+  for (const auto& [key, c] : cells) {
+    if (cell_n >= 0 && c.second != cell_n) same_n = false;
+    cell_n = c.second;
+  }
   const int nf = static_cast<int>(cf.labels.size());
-  const int w = std::max(520, 120 + nf * (90 + 60 * static_cast<int>(cx.labels.size())));
+  const int w = std::max(520, 160 + nf * (100 + 62 * static_cast<int>(cx.labels.size())));
   const int h = 170 + 46 * static_cast<int>(cy.labels.size());
   std::ostringstream gp;
   gp << "# The success rate of the study " << s.name << ": drawn by furuta sweep\n"
@@ -112,13 +119,15 @@ std::string success_map(const Study& s, const std::vector<RunRow>& rows, const s
         if (it == cells.end()) continue;
         const auto [k, n] = it->second;
         char label[48];
-        std::snprintf(label, sizeof label, "%.0f%% of %ld", 100.0 * double(k) / double(n), n);
+        if (same_n) std::snprintf(label, sizeof label, "%.0f%%", 100.0 * double(k) / double(n));
+        else std::snprintf(label, sizeof label, "%ld/%ld", k, n);
         gp << x << " " << y << " " << 100.0 * double(k) / double(n) << " \"" << label << "\"\n";
       }
     }
     gp << "EOD\n";
   }
-  gp << "set multiplot layout 1," << nf << " title " << gnuplot_quoted("Success rate: " + s.name) << " font ',12'\n";
+  const std::string title = "Success rate: " + s.name + (same_n ? " (" + std::to_string(cell_n) + " runs per cell)" : " (successes/runs)");
+  gp << "set multiplot layout 1," << nf << " title " << gnuplot_quoted(title) << " font ',12'\n";
   for (int f = 0; f < nf; ++f) {
     gp << "set title " << gnuplot_quoted(fi >= 0 ? s.plot.facet + " = " + cf.labels[static_cast<std::size_t>(f)] : "") << "\n";
     if (f + 1 < nf) gp << "unset colorbox\n";

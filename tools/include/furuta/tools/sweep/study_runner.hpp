@@ -15,8 +15,9 @@
 //   rms_est_angles, rms_est_rates  √(mean over samples and joints of (x̂ − x)²), angles and rates
 //   success        held, and |u| ≤ max_torque and caught before catch_before where given
 //   final_state    x at the end
-// A run whose plant or controller fails (the state ran away, an integrator failure) ends
-// early: completed = false, not a success.
+// A run whose plant or controller fails (the state ran away, an integrator failure, an
+// estimate gone non-finite) ends early: completed = false, not a success (a controller that
+// refused its numbers leaves only the state where it stopped; the other figures are NaN).
 #pragma once
 
 #include <Eigen/Dense>
