@@ -9,6 +9,7 @@ foreach(name IN ITEMS sweep_determinism_test sweep_known_answer_test cli_sweep_t
                                              FURUTA_SWEEP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(${name} furuta)
 endforeach()
+furuta_add_gtest(sweep_controllers_test SOURCES sweep_controllers_test.cpp LIBS furuta::tools LABELS "sweep;long")
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/roundtrip_tests.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/roundtrip_tests.cmake)
 endif()

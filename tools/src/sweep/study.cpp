@@ -59,7 +59,7 @@ class Reader {
     const SourceLocation top{ctx_.file(), 1, 1};
     if (!doc.IsDefined() || doc.IsNull()) ctx_.fail(top, "study", "a study (a mapping with spec and axes)", "an empty file");
     const YamlMap root(ctx_, doc, "",
-                       {"name", "description", "spec", "controller", "duration", "sample_period", "integrator",
+                       {"name", "description", "spec", "set", "controller", "duration", "sample_period", "integrator",
                         "seed", "seeds", "sampling", "sensors", "actuator", "initial_state", "axes", "success",
                         "plot"},
                        "a study", top);
@@ -76,7 +76,17 @@ class Reader {
         ctx_.fail(spec.value_at, "spec", "a spec file (relative paths start at the study's folder)",
                   "'" + root.text("spec") + "', which is not a file (" + s.spec_path + ")");
     }
-    s.spec = load_spec(s.spec_path);
+    // The spec's overrides (as `--set NAME=VALUE`): the nominal model the controller is
+    // designed on and the plant starts from.
+    std::vector<Override> overrides;
+    if (const YamlEntry* e = root.find("set")) {
+      const YamlMap m(ctx_, *e, "set", {}, "the spec's parameters to override (NAME: VALUE)");
+      for (const YamlEntry& o : m.entries()) {
+        if (!o.value.IsScalar()) ctx_.fail(o.value_at, m.path(o.name), "a value (a number or an expression)", detail::describe(o.value));
+        overrides.push_back(Override{o.name, o.value.Scalar()});
+      }
+    }
+    s.spec = load_spec(s.spec_path, overrides);
     nq_ = static_cast<int>(s.spec.joint_rows().size());
     for (int j : s.spec.joint_rows()) joint_names_.push_back(s.spec.rows[static_cast<std::size_t>(j)].name);
 
