@@ -18,29 +18,29 @@ study=$root/bench/sweep/balance_10k.yaml
 sed 's/^seeds: 1000$/seeds: 100/' "$study" > "$work/balance_1k.yaml"
 sed -i "s|^spec: ../../examples|spec: $root/examples|" "$work/balance_1k.yaml"
 
-# run NAME STUDY ARGS...: wall seconds and successes of one whole process.
+# run NAME THREADS STUDY ARGS...: wall seconds and successes of one whole process.
 run() {
-  local name=$1 s=$2; shift 2
+  local name=$1 threads=$2 s=$3; shift 3
   local t0 t1
   t0=$(date +%s.%N)
-  "$furuta" sweep "$s" -o "$work/$name" --no-plots --quiet "$@"
+  "$furuta" sweep "$s" -o "$work/$name" --no-plots --quiet --threads "$threads" "$@"
   t1=$(date +%s.%N)
   local runs successes
   runs=$(($(wc -l < "$work/$name/runs.csv") - 1))
   successes=$(awk -F, 'NR > 1 { s += $6 } END { print s }' "$work/$name/runs.csv")
-  awk -v n="$name" -v a="$t0" -v b="$t1" -v r="$runs" -v k="$successes" \
-    'BEGIN { w = b - a; printf "%-28s %6d runs %8.1f s %8.1f runs/s %6.0fx real time per core  %d successes\n", n, r, w, r / w, r * 10 / w / 2, k }'
+  awk -v n="$name" -v a="$t0" -v b="$t1" -v r="$runs" -v k="$successes" -v c="$threads" \
+    'BEGIN { w = b - a; printf "%-28s %6d runs %8.1f s %8.1f runs/s %6.0fx real time per core  %d successes\n", n, r, w, r / w, r * 10 / w / c, k }'
   echo "$name $runs $(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }') $successes" >> "$work/results"
 }
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
-run compiled_erk_2threads "$study" --threads 2 --model compiled
-run compiled_erk_1thread "$study" --threads 1 --model compiled
-run interpreted_erk_2threads "$study" --threads 2 --model interpreted
+run compiled_erk_2threads 2 "$study" --model compiled
+run compiled_erk_1thread 1 "$study" --model compiled
+run interpreted_erk_2threads 2 "$study" --model interpreted
 sed 's/^integrator: .*//' "$work/balance_1k.yaml" > "$work/cvode.yaml"
 echo "integrator: cvode" >> "$work/cvode.yaml"
-run compiled_erk_1k "$work/balance_1k.yaml" --threads 2 --model compiled
-run interpreted_cvode_1k "$work/cvode.yaml" --threads 2 --model interpreted
+run compiled_erk_1k 2 "$work/balance_1k.yaml" --model compiled
+run interpreted_cvode_1k 2 "$work/cvode.yaml" --model interpreted
 awk '{ rate[$1] = $2 / $3; k[$1] = $4 }
      END {
        printf "ratios (runs/s against the baseline in this script):\n"
