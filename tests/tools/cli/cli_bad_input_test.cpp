@@ -142,7 +142,7 @@ TEST(BadInput, NonFiniteAndOutOfRangeValues) {
   const auto dir = fresh_dir("non_finite");
   const std::string out = "'" + (dir / "out").string() + "'";
   const std::pair<std::string, std::string> cases[] = {
-      {"sweep --help", "unknown command 'sweep'"},
+      {"identify --help", "unknown command 'identify'"},
       {"eval " + single + " --q nan,0", "--q"},
       {"eval " + single + " --q 0,0 --tau inf", "--tau"},
       {"eval " + single + " --q 0x10,0", "--q"},

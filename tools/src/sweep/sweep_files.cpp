@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "furuta/tools/atomic_files.hpp"
 #include "furuta/tools/sweep/run_plan.hpp"
 #include "furuta/tools/sweep/sweep_plots.hpp"
 #include "run_process.hpp"
@@ -29,23 +30,15 @@ std::string read_all(const fs::path& p) {
   return s.str();
 }
 
-// Writes every file to a temporary beside it, then renames them all into place.
+// Writes the files all or none (atomic_files.hpp); a failure is the user's folder's.
 void write_all(const std::vector<std::pair<fs::path, std::string>>& files) {
-  std::vector<std::pair<fs::path, fs::path>> moves;
-  for (const auto& [path, text] : files) {
-    std::error_code ec;
-    fs::create_directories(path.parent_path(), ec);
-    const fs::path tmp = path.string() + ".tmp";
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      for (const auto& m : moves) fs::remove(m.first, ec);
-      throw SweepError("cannot write " + tmp.string());
-    }
-    moves.emplace_back(tmp, path);
+  std::vector<std::pair<std::string, std::string>> named;
+  for (const auto& [path, text] : files) named.emplace_back(path.string(), text);
+  try {
+    write_files_atomically("", named);
+  } catch (const OutputError& e) {
+    throw SweepError(e.what());
   }
-  for (const auto& [tmp, path] : moves) fs::rename(tmp, path);
 }
 
 std::string part_text(const std::optional<std::pair<int, int>>& shard) {
