@@ -10,9 +10,9 @@
 namespace furuta {
 namespace {
 
-// Namespace and file base name of the generated code in the library; the library is loaded
-// RTLD_LOCAL, so several libraries with the same names coexist.
-constexpr const char* kNamespace = "furuta_compiled_model";
+// The prefix of the namespace and file base name of the generated code in a library: each
+// library gets its own (unique_name), see shared_library.hpp.
+constexpr const char* kNamespacePrefix = "furuta_compiled_model";
 
 // The entry points: ns_<kernel>(p, state arrays..., output arrays...), each filling
 // ns::Parameters field by field from p (in `names` order) and calling the generated kernel.
@@ -28,24 +28,24 @@ std::string shim(const std::string& ns, const std::vector<std::string>& names) {
        "}\n"
        "}  // namespace\n\n"
        "extern \"C\" {\n";
-  const std::string pre = ns + "_", call = "  " + ns + "::";
-  s += "void " + pre + "dynamics(const double* p, const double* x, const double* u, double* xdot) noexcept {\n" +
+  const std::string pre = ns + "_", call = "  " + ns + "::", v = kVisibleEntry;
+  s += v + "void " + pre + "dynamics(const double* p, const double* x, const double* u, double* xdot) noexcept {\n" +
        call + "dynamics(x, u, parameters(p), xdot);\n}\n";
-  s += "void " + pre + "dynamics_jacobians(const double* p, const double* x, const double* u, "
+  s += v + "void " + pre + "dynamics_jacobians(const double* p, const double* x, const double* u, "
        "double* xdot, double* A, double* B) noexcept {\n" +
        call + "dynamics_jacobians(x, u, parameters(p), xdot, A, B);\n}\n";
-  s += "void " + pre + "mass_matrix(const double* p, const double* q, double* H) noexcept {\n" +
+  s += v + "void " + pre + "mass_matrix(const double* p, const double* q, double* H) noexcept {\n" +
        call + "mass_matrix(q, parameters(p), H);\n}\n";
-  s += "double " + pre + "kinetic_energy(const double* p, const double* q, const double* qd) noexcept {\n"
+  s += v + "double " + pre + "kinetic_energy(const double* p, const double* q, const double* qd) noexcept {\n"
        "  return " + ns + "::kinetic_energy(q, qd, parameters(p));\n}\n";
-  s += "double " + pre + "potential_energy(const double* p, const double* q) noexcept {\n"
+  s += v + "double " + pre + "potential_energy(const double* p, const double* q) noexcept {\n"
        "  return " + ns + "::potential_energy(q, parameters(p));\n}\n";
   return s + "}\n";
 }
 
 template <class F>
-F entry(const SharedLibrary& library, const std::string& kernel) {
-  return reinterpret_cast<F>(library.symbol(std::string(kNamespace) + "_" + kernel));
+F entry(const SharedLibrary& library, const std::string& ns, const std::string& kernel) {
+  return reinterpret_cast<F>(library.symbol(ns + "_" + kernel));
 }
 
 }  // namespace
@@ -65,27 +65,29 @@ std::shared_ptr<const CompiledModelLibrary> CompiledModelLibrary::compile(
   const SymbolicModel model = derive(spec);
   lib->nq_ = model.n;
   lib->nu_ = model.m;
+  const std::string ns = unique_name(kNamespacePrefix);
   EmitOptions options;  // scalar double, parameters symbolic
-  options.basename = kNamespace;
+  options.basename = ns;
   const Program program = build_program(model, options.codegen);
   const GeneratedFiles files = emit_cpp(model, program, options);
 
   const TemporaryDirectory dir("furuta-model-");
-  const std::string d = dir.path() + "/", so = d + "lib" + kNamespace + ".so";
-  const std::string shim_name = std::string(kNamespace) + "_shim.cpp";
+  const std::string d = dir.path() + "/", so = d + "lib" + ns + ".so";
+  const std::string shim_name = ns + "_shim.cpp";
   write_text_file(d + files.header_name, files.header);
   write_text_file(d + files.source_name, files.source);
-  write_text_file(d + shim_name, shim(kNamespace, lib->parameter_names_));
+  write_text_file(d + shim_name, shim(ns, lib->parameter_names_));
   const std::vector<std::string> argv = {compiler, "-std=c++17", "-O2", "-fPIC", "-shared",
-                                         "-o", so, d + files.source_name, d + shim_name};
+                                         "-fvisibility=hidden", "-o", so,
+                                         d + files.source_name, d + shim_name};
   lib->command_ = run_compiler(argv, d + "compiler.log").command;
   lib->library_ = std::make_unique<SharedLibrary>(so);
   const SharedLibrary& l = *lib->library_;
-  lib->dynamics_ = entry<Dynamics>(l, "dynamics");
-  lib->dynamics_jacobians_ = entry<DynamicsJacobians>(l, "dynamics_jacobians");
-  lib->mass_matrix_ = entry<MassMatrix>(l, "mass_matrix");
-  lib->kinetic_energy_ = entry<KineticEnergy>(l, "kinetic_energy");
-  lib->potential_energy_ = entry<PotentialEnergy>(l, "potential_energy");
+  lib->dynamics_ = entry<Dynamics>(l, ns, "dynamics");
+  lib->dynamics_jacobians_ = entry<DynamicsJacobians>(l, ns, "dynamics_jacobians");
+  lib->mass_matrix_ = entry<MassMatrix>(l, ns, "mass_matrix");
+  lib->kinetic_energy_ = entry<KineticEnergy>(l, ns, "kinetic_energy");
+  lib->potential_energy_ = entry<PotentialEnergy>(l, ns, "potential_energy");
   return lib;  // `dir` goes with everything in it; the loaded mapping stays valid
 }
 

@@ -11,7 +11,7 @@
 
 #include "furuta/modeler/kernel_table.hpp"
 #include "furuta/modeler/spec.hpp"
-#include "furuta/tools/compiled_dynamics_model.hpp"  // default_compiler
+#include "furuta/tools/host_compiler.hpp"
 #include "shared_library.hpp"
 
 namespace furuta {

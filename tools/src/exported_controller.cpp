@@ -1,58 +1,29 @@
 #include "furuta/tools/exported_controller.hpp"
 
-#include <dlfcn.h>
-#include <stdlib.h>
-
-#include <atomic>
 #include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <new>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
 
 #include "furuta/tools/controller_export.hpp"
-#include "run_process.hpp"
+#include "shared_library.hpp"
 
 namespace furuta {
 namespace {
 
-namespace fs = std::filesystem;
-
 // The prefix of the shim's entry points.
 constexpr const char* kPrefix = "furuta_exported_";
 
-// The generated files' base name and the namespaces of the generated code, new for each
-// library this process compiles: a library's code must never bind to another's. Besides,
-// each library is compiled with -fvisibility=hidden (only the shim's entry points are
-// exported): with default visibility the controller's inline constants (C++17 inline
-// variables, e.g. Constants::kK) are STB_GNU_UNIQUE symbols, bound process-wide whatever
-// RTLD_LOCAL says, so a second library of the same names would read the first one's.
-std::string fresh_base() {
-  static std::atomic<unsigned long> next{0};
-  return "furuta_exported_" + std::to_string(next++);
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("exported controller: cannot write " + path.string());
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+// The prefix of the generated files' base name and of the namespaces of the generated code:
+// each library gets its own (unique_name, furuta_exported_<n>), see shared_library.hpp.
+constexpr const char* kBasePrefix = "furuta_exported";
 
 // extern "C" entry points over <base>_controller.hpp (both templates give the same interface:
 // Controller, reset, step, estimate, kNumStates, kNumSensors, kSamplePeriod, kCountsPerRev,
 // kTorqueLimit, Constants::kZeroAngle).
 std::string shim(const std::string& base) {
-  const std::string ns = base + "_controller", p = kPrefix, api = "__attribute__((visibility(\"default\"))) ";
+  const std::string ns = base + "_controller", p = kPrefix, api = kVisibleEntry;
   return "// Entry points of the exported controller for loading at run time.\n"
          "#include <cstddef>\n#include <cstdint>\n#include <new>\n\n"
          "#include \"" + ns + ".hpp\"\n\n"
@@ -90,33 +61,9 @@ std::string summary_of(const std::string& header) {
   return out;
 }
 
-// A fresh private directory (mode 0700), removed with all it holds when this goes.
-class TemporaryDirectory {
- public:
-  TemporaryDirectory() {
-    std::string tmpl = (fs::temp_directory_path() / "furuta-controller-XXXXXX").string();
-    if (!mkdtemp(tmpl.data()))
-      throw std::runtime_error("exported controller: cannot create a temporary directory in " +
-                               fs::temp_directory_path().string());
-    path_ = tmpl;
-  }
-  ~TemporaryDirectory() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TemporaryDirectory(const TemporaryDirectory&) = delete;
-  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
 template <class F>
-F symbol(void* handle, const std::string& name) {
-  void* s = dlsym(handle, (kPrefix + name).c_str());
-  if (!s) throw std::runtime_error("exported controller: missing symbol " + std::string(kPrefix) + name);
-  return reinterpret_cast<F>(s);
+F symbol(const SharedLibrary& library, const std::string& name) {
+  return reinterpret_cast<F>(library.symbol(kPrefix + name));
 }
 
 // The controller on the loaded code; keeps the library loaded.
@@ -154,39 +101,33 @@ class LoadedController final : public CountsController {
 
 std::shared_ptr<const ExportedControllerLibrary> ExportedControllerLibrary::compile(
     const ModelSpec& spec, const ControllerConfig& config, const std::string& compiler) {
-  const std::string base = fresh_base();
+  const std::string base = unique_name(kBasePrefix);
   const ControllerFiles files = generate_controller(spec, config, base);
   std::shared_ptr<ExportedControllerLibrary> lib(new ExportedControllerLibrary);
   lib->summary_ = summary_of(files.controller.header);
   lib->planned_ = files.controller.header.find("kNumKnots") != std::string::npos;
 
-  const TemporaryDirectory dir;
-  const fs::path& d = dir.path();
-  write_file(d / files.model.header_name, files.model.header);
-  write_file(d / files.model.source_name, files.model.source);
-  write_file(d / files.controller.header_name, files.controller.header);
-  write_file(d / files.controller.source_name, files.controller.source);
-  for (const auto& [name, text] : files.firmware_headers) write_file(d / "furuta" / "firmware" / name, text);
+  const TemporaryDirectory dir("furuta-controller-");
+  const std::string d = dir.path() + "/";
+  write_text_file(d + files.model.header_name, files.model.header);
+  write_text_file(d + files.model.source_name, files.model.source);
+  write_text_file(d + files.controller.header_name, files.controller.header);
+  write_text_file(d + files.controller.source_name, files.controller.source);
+  std::filesystem::create_directories(d + "furuta/firmware");
+  for (const auto& [name, text] : files.firmware_headers) write_text_file(d + "furuta/firmware/" + name, text);
   const std::string shim_name = base + "_shim.cpp";
-  write_file(d / shim_name, shim(base));
+  write_text_file(d + shim_name, shim(base));
 
-  const fs::path so = d / ("lib" + base + ".so"), log = d / "compiler.log";
+  const std::string so = d + "lib" + base + ".so";
   const std::vector<std::string> argv = {
-      compiler, "-std=c++17", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-I" + d.string(),
-      "-o", so.string(),
-      (d / files.model.source_name).string(), (d / files.controller.source_name).string(),
-      (d / shim_name).string()};
-  lib->command_ = shell_command(argv);
-  const int status = run_process(argv, log.string());
-  lib->diagnostics_ = read_file(log);
-  if (status != 0)
-    throw std::runtime_error("compiling the exported controller failed (exit status " +
-                             std::to_string(status) + "):\n" + lib->command_ + "\n" + lib->diagnostics_);
-  lib->handle_ = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!lib->handle_)
-    throw std::runtime_error(std::string("cannot load the exported controller: ") + dlerror());
+      compiler, "-std=c++17", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-I" + dir.path(),
+      "-o", so, d + files.model.source_name, d + files.controller.source_name, d + shim_name};
+  const CompilerRun run = run_compiler(argv, d + "compiler.log", "exported controller");
+  lib->command_ = run.command;
+  lib->diagnostics_ = run.diagnostics;
+  lib->library_ = std::make_unique<SharedLibrary>(so, "exported controller");
 
-  void* h = lib->handle_;
+  const SharedLibrary& h = *lib->library_;
   lib->num_states_ = symbol<int (*)()>(h, "num_states")();
   const int ny = symbol<int (*)()>(h, "num_sensors")();
   lib->scalar_bytes_ = symbol<int (*)()>(h, "scalar_bytes")();
@@ -200,12 +141,10 @@ std::shared_ptr<const ExportedControllerLibrary> ExportedControllerLibrary::comp
   symbol<void (*)(double*)>(h, "zero_angles")(lib->zero_angles_.data());
   lib->entry_.construct = symbol<void (*)(void*)>(h, "construct");
   lib->entry_.step = symbol<double (*)(void*, const std::int32_t*, double, double*, int*)>(h, "step");
-  return lib;
+  return lib;  // `dir` goes with everything in it; the loaded mapping stays valid
 }
 
-ExportedControllerLibrary::~ExportedControllerLibrary() {
-  if (handle_) dlclose(handle_);
-}
+ExportedControllerLibrary::~ExportedControllerLibrary() = default;
 
 std::unique_ptr<CountsController> ExportedControllerLibrary::make_controller() const {
   return std::make_unique<LoadedController>(shared_from_this(), entry_, state_size_, state_align_);

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <stdlib.h>  // mkdtemp
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,11 @@
 #include "run_process.hpp"
 
 namespace furuta {
+
+std::string unique_name(const std::string& prefix) {
+  static std::atomic<unsigned long> next{0};
+  return prefix + "_" + std::to_string(next++);
+}
 
 void write_text_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -38,28 +44,29 @@ TemporaryDirectory::~TemporaryDirectory() {
   std::filesystem::remove_all(path_, ec);
 }
 
-CompilerRun run_compiler(const std::vector<std::string>& argv, const std::string& log) {
+CompilerRun run_compiler(const std::vector<std::string>& argv, const std::string& log,
+                         const std::string& what) {
   CompilerRun run;
   run.command = shell_command(argv);
   const int status = run_process(argv, log);
   run.diagnostics = read_text_file(log);
   if (status != 0)
-    throw std::runtime_error("compiling the generated code failed (exit status " +
+    throw std::runtime_error("compiling the " + what + " failed (exit status " +
                              std::to_string(status) + "):\n" + run.command + "\n" +
                              run.diagnostics);
   return run;
 }
 
-SharedLibrary::SharedLibrary(const std::string& path) {
+SharedLibrary::SharedLibrary(const std::string& path, const std::string& what) : what_(what) {
   handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle_) throw std::runtime_error(std::string("cannot load the compiled model: ") + dlerror());
+  if (!handle_) throw std::runtime_error("cannot load the " + what_ + ": " + dlerror());
 }
 
 SharedLibrary::~SharedLibrary() { dlclose(handle_); }
 
 void* SharedLibrary::symbol(const std::string& name) const {
   void* sym = dlsym(handle_, name.c_str());
-  if (!sym) throw std::runtime_error("compiled model: missing symbol " + name);
+  if (!sym) throw std::runtime_error(what_ + ": missing symbol " + name);
   return sym;
 }
 

@@ -1,7 +1,9 @@
 // The generated code compiled at run time with run-time parameters (CompiledDynamicsModel)
 // against the interpreted program (ProgramModel) of the same spec: the same operations in
 // the same order, so they agree to rounding; again after parameters change, and against a
-// spec in which the changed derived parameter is written out as a number.
+// spec in which the changed derived parameter is written out as a number; libraries of one
+// spec name with different baked values, loaded at once beside exported controllers of the
+// same spec, each run their own code.
 #include "furuta/tools/compiled_dynamics_model.hpp"
 
 #include <gtest/gtest.h>
@@ -17,6 +19,8 @@
 #include <stdexcept>
 
 #include "furuta/modeler/spec.hpp"
+#include "furuta/tools/controller_config.hpp"
+#include "furuta/tools/exported_controller.hpp"
 #include "furuta/tools/program_model.hpp"
 
 namespace furuta {
@@ -200,6 +204,57 @@ TEST(CompiledDynamicsModel, ABadParameterNameThrows) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("nope"), std::string::npos) << e.what();
   }
+}
+
+// Two libraries of furuta_single with different values of m2, g and tau_max (--set overrides
+// before compiling), and one of furuta_double renamed furuta_single (another structure under
+// the same name), all loaded at once: each agrees with ProgramModel of its own spec, and the
+// values are the ones set. Then exported controllers of both overridden specs are loaded
+// beside them (generated from the same spec name): each has its own torque limit, and the
+// models still give their own results.
+TEST(CompiledDynamicsModel, LibrariesOfOneSpecNameEachRunTheirOwnCode) {
+  SKIP_WITHOUT_COMPILER();
+  const ModelSpec a = load_spec(example_path("furuta_single"),
+                                {{"m2", "0.2"}, {"g", "3.7"}, {"tau_max", "4"}});
+  const ModelSpec b = load_spec(example_path("furuta_single"),
+                                {{"m2", "0.35"}, {"g", "9.81"}, {"tau_max", "2.5"}});
+  const ModelSpec double_text = load_spec(example_path("furuta_double"));
+  std::string text = double_text.source_text;
+  const std::string key = "\nname: furuta_double\n";
+  const size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "\nname: furuta_single\n");
+  const ModelSpec c = parse_spec(text, double_text.source_path);
+  ASSERT_EQ(c.name, "furuta_single");
+
+  const auto la = CompiledModelLibrary::compile(a), lb = CompiledModelLibrary::compile(b),
+             lc = CompiledModelLibrary::compile(c);
+  EXPECT_EQ(la->name(), "furuta_single");
+  EXPECT_EQ(lb->name(), "furuta_single");
+  EXPECT_EQ(lc->name(), "furuta_single");
+  EXPECT_EQ(la->num_joints(), 2);
+  EXPECT_EQ(lc->num_joints(), 3);
+  const CompiledDynamicsModel ma(la), mb(lb), mc(lc);
+  EXPECT_EQ(ma.parameter("m2"), 0.2);
+  EXPECT_EQ(ma.parameter("g"), 3.7);
+  EXPECT_EQ(mb.parameter("m2"), 0.35);
+  EXPECT_EQ(mb.parameter("g"), 9.81);
+  const ProgramModel pa = make_program_model(a), pb = make_program_model(b),
+                     pc = make_program_model(c);
+  auto expect_own_results = [&](const char* when) {
+    EXPECT_LT(worst_difference(ma, pa, 11), 1e-12) << when;
+    EXPECT_LT(worst_difference(mb, pb, 11), 1e-12) << when;
+    EXPECT_LT(worst_difference(mc, pc, 11), 1e-12) << when;
+    EXPECT_GT(worst_difference(ma, mb, 11), 1e-3) << when << ": the two specs give the same numbers";
+  };
+  expect_own_results("three libraries loaded");
+
+  const auto ea = ExportedControllerLibrary::compile(a, default_controller_config());
+  const auto eb = ExportedControllerLibrary::compile(b, default_controller_config());
+  EXPECT_EQ(ea->torque_limit(), 4.0);
+  EXPECT_EQ(eb->torque_limit(), 2.5);
+  EXPECT_EQ(ea->num_states(), 4);
+  expect_own_results("exported controllers loaded beside");
 }
 
 void expect_compile_failure_names(const std::string& compiler) {

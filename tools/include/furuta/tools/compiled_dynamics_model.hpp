@@ -18,14 +18,11 @@
 
 #include "furuta/modeler/spec.hpp"
 #include "furuta/runtime/model/model.hpp"
+#include "furuta/tools/host_compiler.hpp"  // default_compiler
 
 namespace furuta {
 
 class SharedLibrary;  // tools/src/shared_library.hpp
-
-/// The C++ compiler used by default to compile generated code (`furuta verify`,
-/// CompiledModelLibrary): $CXX if set and not empty, else the one furuta was built with.
-std::string default_compiler();
 
 /// One compile of one spec's generated code, loaded. Every entry point takes the independent
 /// parameters as an array p, in the order of parameter_names(); the other arguments and
@@ -34,9 +31,13 @@ std::string default_compiler();
 /// neither allocate nor throw.
 class CompiledModelLibrary {
  public:
-  /// Generates `spec` (after its overrides) and compiles it with
-  ///   compiler -std=c++17 -O2 -fPIC -shared
-  /// in a fresh private temporary directory, which is removed once the library is loaded.
+  /// Generates `spec` (after its overrides) under names new for this library
+  /// (furuta_compiled_model_<n>) and compiles it with
+  ///   compiler -std=c++17 -O2 -fPIC -shared -fvisibility=hidden
+  /// (only the extern "C" entry points exported) in a fresh private temporary directory,
+  /// which is removed once the library is loaded (or the compile fails), so that any number
+  /// of libraries, of any specs, even of the same spec name, and exported controllers
+  /// (exported_controller.hpp) can be loaded at once, each running its own code.
   /// `compiler` is run without a shell: its name is one program, not a command line.
   /// @throws std::runtime_error with the command line and the compiler's output when it
   ///         fails, or naming the compiler when it cannot be run.

@@ -35,12 +35,11 @@
 #include "furuta/modeler/spec.hpp"
 #include "furuta/runtime/simulation/firmware_controller.hpp"
 #include "furuta/tools/controller_config.hpp"
+#include "furuta/tools/host_compiler.hpp"  // default_compiler
 
 namespace furuta {
 
-/// The compiler used by default: $CXX if set, else the one furuta was built with (the same
-/// as `furuta verify`'s, defined in the tools library).
-std::string default_compiler();
+class SharedLibrary;  // tools/src/shared_library.hpp
 
 class ExportedControllerLibrary : public std::enable_shared_from_this<ExportedControllerLibrary> {
  public:
@@ -87,7 +86,7 @@ class ExportedControllerLibrary : public std::enable_shared_from_this<ExportedCo
  private:
   ExportedControllerLibrary() = default;
 
-  void* handle_ = nullptr;
+  std::unique_ptr<SharedLibrary> library_;
   Entry entry_;
   std::size_t state_size_ = 0, state_align_ = 0;
   int num_states_ = 0, scalar_bytes_ = 0;
