@@ -142,7 +142,7 @@ TEST(BadInput, NonFiniteAndOutOfRangeValues) {
   const auto dir = fresh_dir("non_finite");
   const std::string out = "'" + (dir / "out").string() + "'";
   const std::pair<std::string, std::string> cases[] = {
-      {"identify --help", "unknown command 'identify'"},
+      {"sweeps --help", "unknown command 'sweeps'"},
       {"eval " + single + " --q nan,0", "--q"},
       {"eval " + single + " --q 0,0 --tau inf", "--tau"},
       {"eval " + single + " --q 0x10,0", "--q"},
