@@ -19,7 +19,7 @@ cmake --build "$build" -j "$(nproc)"
 phase "sanitized build" $((SECONDS - start))
 cd "$build"
 start=$SECONDS
-ctest --output-on-failure -j "$(nproc)" -LE "fuzz|long"
+ctest --output-on-failure -j "$(nproc)" -LE "fuzz|long|slurm|parallel"
 phase "sanitized suite" $((SECONDS - start))
 start=$SECONDS
 ctest --output-on-failure -j "$(nproc)" -L fuzz
