@@ -111,7 +111,20 @@ SweepReport run_sweep(const Study& study, const SweepOptions& o) {
   if (fs::exists(journal, ec) && !o.resume)
     throw SweepError(journal.string() + ": an unfinished run of this folder; --resume continues it, or choose another -o");
 
-  const StudyRunner runner(study, o.backend);
+  // A journal's runs were made with its backend: with --model auto the rest are too (a
+  // machine without a compiler may have started what one with a compiler resumes).
+  ModelBackend backend = o.backend;
+  if (backend == ModelBackend::kAuto && fs::exists(journal, ec)) {
+    std::ifstream in(journal);
+    std::string first;
+    std::getline(in, first);
+    if (first.find(" backend=compiled ") != std::string::npos) backend = ModelBackend::kCompiled;
+    if (first.find(" backend=interpreted ") != std::string::npos) backend = ModelBackend::kInterpreted;
+  }
+  const StudyRunner runner(study, backend);
+  // Stopped while the model was built (Ctrl-C or scancel reach the compiler too, and auto
+  // would then fall back to the interpreter): nothing is started, nothing written.
+  if (o.stop && o.stop->load()) return rep;
   rep.backend = runner.backend();
   const std::string first = journal_first_line(study, rep.backend, o.shard, rep.total);
   std::vector<RunRow> rows;

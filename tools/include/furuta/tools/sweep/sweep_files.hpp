@@ -64,7 +64,9 @@ struct SweepReport {
 
 /// Runs the study (or its shard) into options.dir. Without `resume`, a folder that already
 /// holds a journal or results of this part is refused; with it, a journal of another study or
-/// backend is refused, and finished results are left as they are (nothing to do).
+/// backend is refused (with ModelBackend::kAuto the journal's backend is used), and finished
+/// results are left as they are (nothing to do). A stop requested while the model is being
+/// built returns before anything is written.
 /// @throws SweepError, SpecError, std::runtime_error.
 SweepReport run_sweep(const Study& study, const SweepOptions& options);
 
