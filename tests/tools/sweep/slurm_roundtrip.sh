@@ -65,6 +65,31 @@ fi
 
 SL=$WORKDIR/slurm
 MU=$WORKDIR/munge
+# Daemons left by an earlier run of this test that was killed (a CTest timeout gives no EXIT
+# trap): stopped by their pid files, when the process is still the one started on WORKDIR; the
+# jobs of that cluster first (slurmd's end leaves them running).
+ours() { tr '\0' ' ' <"/proc/$1/cmdline" 2>/dev/null | grep -qF "$WORKDIR/"; }
+if [ -f "$SL/slurmctld.pid" ] && ours "$(cat "$SL/slurmctld.pid")"; then
+  old=$(SLURM_CONF=$SL/slurm.conf squeue -h -o %A 2>/dev/null)
+  if [ -n "$old" ]; then
+    note "cancelling the jobs of an earlier run: $(echo $old)"
+    # shellcheck disable=SC2086
+    SLURM_CONF=$SL/slurm.conf scancel $old
+    for _ in $(seq 30); do
+      [ -z "$(SLURM_CONF=$SL/slurm.conf squeue -h -o %A 2>/dev/null)" ] && break
+      sleep 0.5
+    done
+  fi
+fi
+for f in "$SL/slurmd.pid" "$SL/slurmctld.pid" "$MU/munged.pid"; do
+  [ -f "$f" ] || continue
+  pid=$(cat "$f")
+  if [ -n "$pid" ] && ours "$pid"; then
+    note "stopping $pid left by an earlier run ($f)"
+    kill -TERM "$pid"
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  fi
+done
 rm -rf "$SL" "$MU" "$WORKDIR/local" "$WORKDIR/cluster" "$WORKDIR/cluster-killed"
 mkdir -p "$SL/state" "$SL/spool" "$SL/log" "$MU" || fail "cannot create $SL and $MU"
 chmod 0755 "$MU" # munged wants its socket directory searchable by all
