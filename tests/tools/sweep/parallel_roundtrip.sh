@@ -4,15 +4,17 @@
 #   parallel_roundtrip.sh FURUTA STUDY WORKDIR
 #
 # FURUTA is the furuta binary, STUDY a study file, WORKDIR a scratch directory (its subdirectories
-# local/, parallel/ and killed/ are laid anew). The test
+# local/, parallel/, long.yaml, local-long/ and killed/ are laid anew). The test
 #   1. installs Debian's `parallel` when missing (as root; otherwise it is skipped);
 #   2. runs the study locally into WORKDIR/local, the reference;
 #   3. runs its 5 shards with `parallel -j 2 FURUTA sweep STUDY --shard {}/5 --resume --quiet`,
 #      merges them and compares runs.csv and runs.json with the reference (cmp);
-#   4. into WORKDIR/killed: starts shard 2 alone, interrupts it (SIGINT) after 0.5 s and checks
-#      that it exits 130; runs the other four with parallel; checks that `furuta sweep merge` then
-#      refuses (exit 2, naming shard 2, no runs.csv left); resumes shard 2 with --resume, merges
-#      and compares again.
+#   4. the same study with runs LONG_SCALE times as long (WORKDIR/long.yaml, so that a shard
+#      lasts long enough to be interrupted), locally into WORKDIR/local-long, then into
+#      WORKDIR/killed: starts shard 2 alone, interrupts it (SIGINT) after 0.5 s and checks that it
+#      exits 130; runs the other four with parallel; checks that `furuta sweep merge` then refuses
+#      (exit 2, naming shard 2, no runs.csv left); resumes shard 2 with --resume, merges and
+#      compares with WORKDIR/local-long.
 # Exit 0 when every check passed, 1 on a failed check, 77 when the test cannot run here (skipped).
 set -u
 umask 022
@@ -25,13 +27,11 @@ FURUTA=$(realpath "$1")
 STUDY=$(realpath "$2")
 mkdir -p "$3" || exit 1
 WORKDIR=$(realpath "$3")
-N=5        # shards
-KILLED=2   # the shard interrupted mid-run
-
-skip() { echo "SKIPPED: $*"; exit 77; }
-fail() { echo "FAILED: $*"; exit 1; }
-note() { echo "-- $*"; }
-elapsed() { awk -v a="$1" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'; }
+N=5             # shards
+KILLED=2        # the shard interrupted mid-run
+LONG_SCALE=300  # the interrupted study's runs last this many times the study's
+# shellcheck source=roundtrip_lib.sh
+. "$(dirname "$(realpath "$0")")/roundtrip_lib.sh"
 
 [ -x "$FURUTA" ] || fail "$FURUTA: not an executable"
 [ -f "$STUDY" ] || fail "$STUDY: no such study file"
@@ -51,21 +51,13 @@ fi
 parallel --version 2>/dev/null | grep -q "GNU parallel" \
   || skip "$(command -v parallel) is not GNU parallel"
 
-rm -rf "$WORKDIR/local" "$WORKDIR/parallel" "$WORKDIR/killed"
+rm -rf "$WORKDIR/local" "$WORKDIR/parallel" "$WORKDIR/local-long" "$WORKDIR/killed"
 
-# same_as_local DIR: cmp of DIR's runs.csv and runs.json with the local run's.
-same_as_local() {
-  local f
-  for f in runs.csv runs.json; do
-    cmp "$WORKDIR/local/$f" "$1/$f" || fail "$1/$f differs from the local run's"
-  done
-  note "$1: runs.csv and runs.json equal the local run's byte for byte"
-}
-# shards DIR SHARD...: the given shards of the study into DIR, two at a time.
+# shards STUDY DIR SHARD...: the given shards of STUDY into DIR, two at a time.
 shards() {
-  local dir=$1
-  shift
-  parallel --will-cite -j 2 --halt never "$FURUTA" sweep "$STUDY" --shard {}/$N --resume --quiet \
+  local study=$1 dir=$2
+  shift 2
+  parallel --will-cite -j 2 --halt never "$FURUTA" sweep "$study" --shard {}/$N --resume --quiet \
     -o "$dir" ::: "$@" >"$dir.parallel-out" 2>&1
 }
 
@@ -79,19 +71,25 @@ note "local run: $(elapsed "$t0") s"
 P=$WORKDIR/parallel
 mkdir -p "$P"
 t0=$(date +%s.%N)
-shards "$P" $(seq 0 $((N - 1))) || fail "parallel: a shard failed: $(tail -5 "$P.parallel-out")"
+shards "$STUDY" "$P" $(seq 0 $((N - 1))) || fail "parallel: a shard failed: $(tail -5 "$P.parallel-out")"
 note "$N shards with parallel -j 2: $(elapsed "$t0") s"
 "$FURUTA" sweep merge "$P" >"$P.merge-out" 2>&1 || fail "merge $P: $(cat "$P.merge-out")"
-same_as_local "$P"
+same_as "$WORKDIR/local" "$P"
 
 # --- a shard interrupted mid-run, resumed ---------------------------------------------------------
+LONG=$WORKDIR/long.yaml
+long_study "$STUDY" "$LONG" $LONG_SCALE
+t0=$(date +%s.%N)
+"$FURUTA" sweep "$LONG" -o "$WORKDIR/local-long" --quiet >"$WORKDIR/local-long.out" 2>&1 \
+  || fail "local run of $LONG: $(tail -5 "$WORKDIR/local-long.out")"
+note "local run of the study with runs $LONG_SCALE times as long: $(elapsed "$t0") s"
 K=$WORKDIR/killed
 mkdir -p "$K"
 # Job control on for the background start: without it, bash starts background commands with
 # SIGINT ignored, and the interrupt would test nothing.
 set -m
 ts=$(date +%s.%N)
-"$FURUTA" sweep "$STUDY" --shard $KILLED/$N --quiet -o "$K" >"$K.shard-out" 2>&1 &
+"$FURUTA" sweep "$LONG" --shard $KILLED/$N --quiet -o "$K" >"$K.shard-out" 2>&1 &
 pid=$!
 set +m
 sleep 0.5
@@ -117,7 +115,7 @@ else
 fi
 others=()
 for ((i = 0; i < N; i++)); do [ $i = $KILLED ] || others+=("$i"); done
-shards "$K" "${others[@]}" || fail "parallel: a shard failed: $(tail -5 "$K.parallel-out")"
+shards "$LONG" "$K" "${others[@]}" || fail "parallel: a shard failed: $(tail -5 "$K.parallel-out")"
 if [ $rc = 130 ]; then
   "$FURUTA" sweep merge "$K" >"$K.merge-out" 2>&1
   mrc=$?
@@ -128,12 +126,12 @@ if [ $rc = 130 ]; then
   [ ! -e "$K/runs.csv" ] || fail "merge refused but left $K/runs.csv"
   note "merge refused (exit 2): $(head -1 "$K.merge-out")"
   t0=$(date +%s.%N)
-  "$FURUTA" sweep "$STUDY" --shard $KILLED/$N --resume --quiet -o "$K" >"$K.resume-out" 2>&1 \
+  "$FURUTA" sweep "$LONG" --shard $KILLED/$N --resume --quiet -o "$K" >"$K.resume-out" 2>&1 \
     || fail "shard $KILLED --resume: $(tail -5 "$K.resume-out")"
   note "shard $KILLED resumed: $(elapsed "$t0") s"
   [ ! -e "$J" ] || fail "shard $KILLED resumed and finished, yet its journal $J is still there"
 fi
 "$FURUTA" sweep merge "$K" >"$K.merge-out" 2>&1 || fail "merge $K: $(cat "$K.merge-out")"
-same_as_local "$K"
+same_as "$WORKDIR/local-long" "$K"
 echo "PASSED: GNU parallel round trip"
 exit 0

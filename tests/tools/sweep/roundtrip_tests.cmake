@@ -6,8 +6,9 @@
 #                             machine (slurm-wlm and munge, installed when missing)
 #   sweep_parallel_roundtrip  GNU parallel, 5 shards two at a time (parallel, installed when missing)
 # Each script exits 77 (skipped) where it cannot run: not root and the packages missing, apt-get
-# failing, or the daemons not starting. Included by tests/tools/sweep/CMakeLists.txt, whose
-# furuta_sanitizer_environment() call gives them the sanitized build's environment.
+# failing, or the daemons not starting. Included by tests/tools/sweep/CMakeLists.txt. In a
+# sanitized build they get its environment (cmake/FurutaSanitize.cmake), which sbatch hands on to
+# the jobs (--export=ALL) and parallel to its commands.
 foreach(tool IN ITEMS slurm parallel)
   add_test(NAME sweep_${tool}_roundtrip
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/${tool}_roundtrip.sh
@@ -16,4 +17,7 @@ foreach(tool IN ITEMS slurm parallel)
   # Both keep the machine's cores busy (two shards at a time, or the node's CPUs): run alone.
   set_tests_properties(sweep_${tool}_roundtrip PROPERTIES
     LABELS ${tool} SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+  if(FURUTA_SANITIZE)
+    set_property(TEST sweep_${tool}_roundtrip APPEND PROPERTY ENVIRONMENT ${FURUTA_SANITIZER_ENV})
+  endif()
 endforeach()

@@ -4,7 +4,7 @@
 #   slurm_roundtrip.sh FURUTA STUDY WORKDIR
 #
 # FURUTA is the furuta binary, STUDY a study file, WORKDIR a scratch directory (its subdirectories
-# slurm/, munge/, local/ and cluster*/ are laid anew). The test
+# slurm/, munge/, local*/, cluster*/ and long.yaml are laid anew). The test
 #   1. installs Debian's slurm-wlm and munge when missing (as root; otherwise it is skipped);
 #   2. starts its own munged (own key, socket under WORKDIR/munge) and slurmctld + slurmd for one
 #      node on localhost from WORKDIR/slurm/slurm.conf (SLURM_CONF for the commands, -f for the
@@ -13,9 +13,11 @@
 #   3. runs the study locally into WORKDIR/local, the reference;
 #   4. writes the job-array script with `furuta sweep STUDY --slurm --array-size 4`, submits it,
 #      waits for the array, merges, and compares runs.csv and runs.json with the reference (cmp);
-#   5. into a second directory: submits the array again, cancels element 2 as soon as it runs,
-#      checks that `furuta sweep merge` then refuses (exit 2, naming shard 2, no runs.csv left),
-#      resubmits element 2 alone (it resumes its journal), merges and compares again.
+#   5. the same study with runs LONG_SCALE times as long (WORKDIR/long.yaml, so that an element
+#      lasts long enough to be cancelled while it runs), locally into WORKDIR/local-long, then as
+#      an array into WORKDIR/cluster-killed: cancels element 2 as soon as it runs, checks that
+#      `furuta sweep merge` then refuses (exit 2, naming shard 2, no runs.csv left), resubmits
+#      element 2 alone (it resumes its journal), merges and compares with WORKDIR/local-long.
 # It stops the daemons it started by their pid files (trap EXIT). Exit 0 when every check passed,
 # 1 on a failed check, 77 when the test cannot run here (skipped).
 set -u
@@ -29,16 +31,16 @@ FURUTA=$(realpath "$1")
 STUDY=$(realpath "$2")
 mkdir -p "$3" || exit 1
 WORKDIR=$(realpath "$3")
-ARRAY=4        # array size of the round trip
-KILLED=2       # the element cancelled while running
+ARRAY=4         # array size of the round trip
+KILLED=2        # the element cancelled while running
+LONG_SCALE=300  # the cancelled array's runs last this many times the study's
 # Every wait ends by this deadline, before CTest's TIMEOUT (600 s) would kill the script without
 # its EXIT trap and leave the daemons running.
 DEADLINE=$(($(date +%s) + 540))
 left() { echo $((DEADLINE - $(date +%s))); }
 
-skip() { echo "SKIPPED: $*"; exit 77; }
-fail() { echo "FAILED: $*"; exit 1; }
-note() { echo "-- $*"; }
+# shellcheck source=roundtrip_lib.sh
+. "$(dirname "$(realpath "$0")")/roundtrip_lib.sh"
 
 [ -x "$FURUTA" ] || fail "$FURUTA: not an executable"
 [ -f "$STUDY" ] || fail "$STUDY: no such study file"
@@ -90,7 +92,8 @@ for f in "$SL/slurmd.pid" "$SL/slurmctld.pid" "$MU/munged.pid"; do
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
   fi
 done
-rm -rf "$SL" "$MU" "$WORKDIR/local" "$WORKDIR/cluster" "$WORKDIR/cluster-killed"
+rm -rf "$SL" "$MU" "$WORKDIR/local" "$WORKDIR/cluster" "$WORKDIR/local-long" \
+  "$WORKDIR/cluster-killed"
 mkdir -p "$SL/state" "$SL/spool" "$SL/log" "$MU" || fail "cannot create $SL and $MU"
 chmod 0755 "$MU" # munged wants its socket directory searchable by all
 
@@ -230,17 +233,11 @@ submit() {
   JOB_ID=${out%%;*}
   JOBS="$JOBS $JOB_ID"
 }
-# same_as_local DIR: cmp of DIR's runs.csv and runs.json with the local run's.
-same_as_local() {
-  local f
-  for f in runs.csv runs.json; do
-    cmp "$WORKDIR/local/$f" "$1/$f" || fail "$1/$f differs from the local run's"
-  done
-  note "$1: runs.csv and runs.json equal the local run's byte for byte"
-}
-# write_script DIR: `furuta sweep --slurm` into DIR; checks the script's array line.
+# write_script STUDY DIR: `furuta sweep STUDY --slurm` into DIR; checks the script's array line.
 write_script() {
-  "$FURUTA" sweep "$STUDY" --slurm --array-size $ARRAY -o "$1" >"$1.slurm-out" 2>&1 \
+  local study=$1
+  shift
+  "$FURUTA" sweep "$study" --slurm --array-size $ARRAY -o "$1" >"$1.slurm-out" 2>&1 \
     || fail "furuta sweep --slurm -o $1: $(cat "$1.slurm-out")"
   [ -f "$1/sweep.sbatch" ] || fail "furuta sweep --slurm wrote no $1/sweep.sbatch"
   grep -q "^#SBATCH --array=0-$((ARRAY - 1))\$" "$1/sweep.sbatch" \
@@ -253,31 +250,37 @@ write_script() {
 t0=$(date +%s.%N)
 timeout "$(left)" "$FURUTA" sweep "$STUDY" -o "$WORKDIR/local" --quiet \
   >"$WORKDIR/local.out" 2>&1 || fail "local run (exit $?): $(tail -5 "$WORKDIR/local.out")"
-t1=$(date +%s.%N)
-note "local run: $(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }') s"
+note "local run: $(elapsed "$t0") s"
 
 # --- 4. the whole array --------------------------------------------------------------------------
 C=$WORKDIR/cluster
 mkdir -p "$C"
-write_script "$C"
+write_script "$STUDY" "$C"
 t0=$(date +%s.%N)
 submit "$C/sweep.sbatch"
 JOB=$JOB_ID
 note "array job $JOB submitted"
 wait_gone "$JOB"
-t1=$(date +%s.%N)
-note "array of $ARRAY done: $(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }') s"
+note "array of $ARRAY done: $(elapsed "$t0") s"
 for ((i = 0; i < ARRAY; i++)); do
   s=$(element_state "$JOB" $i)
   [ "$s" = COMPLETED ] || fail "element $i of job $JOB ended $s (log: $C/slurm/shard-$i.log)"
 done
 "$FURUTA" sweep merge "$C" >"$C.merge-out" 2>&1 || fail "merge $C: $(cat "$C.merge-out")"
-same_as_local "$C"
+same_as "$WORKDIR/local" "$C"
 
 # --- 5. an element cancelled while running, then resubmitted alone --------------------------------
+LONG=$WORKDIR/long.yaml
+long_study "$STUDY" "$LONG" $LONG_SCALE
+t0=$(date +%s.%N)
+timeout "$(left)" "$FURUTA" sweep "$LONG" -o "$WORKDIR/local-long" --quiet \
+  >"$WORKDIR/local-long.out" 2>&1 \
+  || fail "local run of $LONG (exit $?): $(tail -5 "$WORKDIR/local-long.out")"
+note "local run of the study with runs $LONG_SCALE times as long: $(elapsed "$t0") s"
 K=$WORKDIR/cluster-killed
 mkdir -p "$K"
-write_script "$K"
+write_script "$LONG" "$K"
+t0=$(date +%s.%N)
 submit "$K/sweep.sbatch"
 JOB=$JOB_ID
 note "array job $JOB submitted; element $KILLED is cancelled as soon as it runs"
@@ -330,6 +333,7 @@ for ((i = 0; i < ARRAY; i++)); do
   [ "$s" = COMPLETED ] || fail "element $i of job $JOB ended $s (log: $K/slurm/shard-$i.log)"
 done
 "$FURUTA" sweep merge "$K" >"$K.merge-out" 2>&1 || fail "merge $K: $(cat "$K.merge-out")"
-same_as_local "$K"
+note "cancelled array, resubmission included: $(elapsed "$t0") s"
+same_as "$WORKDIR/local-long" "$K"
 echo "PASSED: slurm round trip"
 exit 0
