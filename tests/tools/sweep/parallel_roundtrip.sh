@@ -11,10 +11,10 @@
 #      merges them and compares runs.csv and runs.json with the reference (cmp);
 #   4. the same study with runs LONG_SCALE times as long (WORKDIR/long.yaml, so that a shard
 #      lasts long enough to be interrupted), locally into WORKDIR/local-long, then into
-#      WORKDIR/killed: starts shard 2 alone, interrupts it (SIGINT) after 0.5 s and checks that it
-#      exits 130; runs the other four with parallel; checks that `furuta sweep merge` then refuses
-#      (exit 2, naming shard 2, no runs.csv left); resumes shard 2 with --resume, merges and
-#      compares with WORKDIR/local-long.
+#      WORKDIR/killed: starts shard 2 alone, interrupts it (SIGINT to its process group, as
+#      Ctrl-C) after 0.5 s and checks that it exits 130; runs the other four with parallel;
+#      checks that `furuta sweep merge` then refuses (exit 2, naming shard 2, no runs.csv left);
+#      resumes shard 2 with --resume, merges and compares with WORKDIR/local-long.
 # Exit 0 when every check passed, 1 on a failed check, 77 when the test cannot run here (skipped).
 set -u
 umask 022
@@ -71,7 +71,8 @@ note "local run: $(elapsed "$t0") s"
 P=$WORKDIR/parallel
 mkdir -p "$P"
 t0=$(date +%s.%N)
-shards "$STUDY" "$P" $(seq 0 $((N - 1))) || fail "parallel: a shard failed: $(tail -5 "$P.parallel-out")"
+shards "$STUDY" "$P" $(seq 0 $((N - 1))) \
+  || fail "parallel: a shard failed: $(tail -5 "$P.parallel-out")"
 note "$N shards with parallel -j 2: $(elapsed "$t0") s"
 "$FURUTA" sweep merge "$P" >"$P.merge-out" 2>&1 || fail "merge $P: $(cat "$P.merge-out")"
 same_as "$WORKDIR/local" "$P"
@@ -85,15 +86,17 @@ t0=$(date +%s.%N)
 note "local run of the study with runs $LONG_SCALE times as long: $(elapsed "$t0") s"
 K=$WORKDIR/killed
 mkdir -p "$K"
-# Job control on for the background start: without it, bash starts background commands with
-# SIGINT ignored, and the interrupt would test nothing.
+# Job control on for the background start: the shard gets a process group of its own, and
+# without it bash starts background commands with SIGINT ignored.
 set -m
 ts=$(date +%s.%N)
 "$FURUTA" sweep "$LONG" --shard $KILLED/$N --quiet -o "$K" >"$K.shard-out" 2>&1 &
 pid=$!
 set +m
 sleep 0.5
-kill -INT $pid 2>/dev/null
+# To its process group, as Ctrl-C at a terminal does (and as Slurm signals every process of a
+# job step): the compiler that `--model auto` may be running gets it too.
+kill -INT -- -$pid 2>/dev/null
 wait $pid
 rc=$?
 J=$K/shards/shard-$KILLED-of-$N.partial.csv
