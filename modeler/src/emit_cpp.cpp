@@ -198,7 +198,8 @@ class KernelWriter {
       case Op::kExp:
       case Op::kLog:
       case Op::kSqrt:
-      case Op::kAbs: return std::string("std::") + call_name(n.op) + "(" + operand(n.a) + ")";
+      case Op::kAbs:
+      case Op::kTanh: return std::string("std::") + call_name(n.op) + "(" + operand(n.a) + ")";
       case Op::kConst:
       case Op::kInput: break;
     }

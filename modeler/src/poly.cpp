@@ -74,6 +74,18 @@ void require_no_state(const std::vector<Poly>& args, const VarTable& v) {
           throw std::invalid_argument("to_poly: state variable inside a function or root");
 }
 
+// True when p has a state variable and every state variable in it is a velocity.
+bool has_velocity_only_state(const Poly& p, const VarTable& v) {
+  bool velocity = false;
+  for (const Term& t : p.terms)
+    for (const Factor& f : t.factors) {
+      const VarKind k = v[f.var].kind;
+      if (k == VarKind::kVelocity) velocity = true;
+      else if (is_state_kind(k)) return false;
+    }
+  return velocity;
+}
+
 Poly convert_power(const ex& e, VarTable& v) {
   const ex base = e.op(0), expo = e.op(1);
   if (GiNaC::is_a<numeric>(expo) && GiNaC::ex_to<numeric>(expo).is_integer()) {
@@ -130,6 +142,9 @@ Poly convert(const ex& e, VarTable& v) {
   if (GiNaC::is_a<GiNaC::function>(e)) {
     std::vector<Poly> args;
     for (size_t i = 0; i < e.nops(); ++i) args.push_back(convert(e.op(i), v));
+    const std::string& name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    if (name == "tanh" && args.size() == 1 && has_velocity_only_state(args[0], v))
+      return single_var(v.smooth_sign(std::move(args[0])), 1);
     require_no_state(args, v);
     return single_var(v.atom(GiNaC::ex_to<GiNaC::function>(e).get_name(), args, 0), 1);
   }
@@ -305,7 +320,8 @@ std::string grouped_text(const Poly& p, const VarTable& v, VarPredicate is_group
 
 bool is_state_kind(VarKind k) {
   return k == VarKind::kSin || k == VarKind::kCos || k == VarKind::kJointSin ||
-         k == VarKind::kJointCos || k == VarKind::kVelocity || k == VarKind::kInput;
+         k == VarKind::kJointCos || k == VarKind::kVelocity || k == VarKind::kInput ||
+         k == VarKind::kSmoothSign;
 }
 
 int VarTable::add(const Var& v) {
@@ -323,7 +339,7 @@ int VarTable::find(const ex& symbol) const {
 bool VarTable::less(int a, int b) const {
   const Var &x = vars_[a], &y = vars_[b];
   if (x.kind != y.kind) return static_cast<int>(x.kind) < static_cast<int>(y.kind);
-  if (x.kind == VarKind::kAtom) return x.key < y.key;
+  if (x.kind == VarKind::kAtom || x.kind == VarKind::kSmoothSign) return x.key < y.key;
   if (x.index != y.index) return x.index < y.index;
   return a < b;
 }
@@ -345,6 +361,26 @@ int VarTable::atom(const std::string& function, std::vector<Poly> args, const nu
   v.function = function;
   v.args = std::move(args);
   v.exponent = exponent;
+  v.symbol = GiNaC::symbol(key);
+  const int id = size();
+  vars_.push_back(v);
+  by_key_[key] = id;
+  return id;
+}
+
+int VarTable::smooth_sign(Poly arg) {
+  const std::string key = "tanh(" + plain_poly_text(arg, *this, false) + ")";
+  auto it = by_key_.find(key);
+  if (it != by_key_.end()) return it->second;
+  Var v;
+  v.kind = VarKind::kSmoothSign;
+  v.index = static_cast<int>(by_key_.size());
+  v.key = key;
+  v.text = key;
+  v.latex_fn = "\\tanh";
+  v.latex = to_latex(arg, *this);
+  v.function = "tanh";
+  v.args = {std::move(arg)};
   v.symbol = GiNaC::symbol(key);
   const int id = size();
   vars_.push_back(v);

@@ -16,6 +16,7 @@ const char* call_name(Op op) {
     case Op::kSqrt: return "sqrt";
     case Op::kAbs: return "abs";
     case Op::kPow: return "pow";
+    case Op::kTanh: return "tanh";
     default: break;
   }
   throw std::invalid_argument("call_name: not a call operation");
@@ -23,10 +24,10 @@ const char* call_name(Op op) {
 
 Op call_op(const std::string& function) {
   for (Op op : {Op::kCallSin, Op::kCallCos, Op::kTan, Op::kExp, Op::kLog, Op::kSqrt, Op::kAbs,
-                Op::kPow})
+                Op::kPow, Op::kTanh})
     if (function == call_name(op)) return op;
   throw std::invalid_argument("no operation for the function " + function +
-                              " (supported: sin, cos, tan, exp, log, abs, sqrt, pow)");
+                              " (supported: sin, cos, tan, exp, log, abs, sqrt, pow, tanh)");
 }
 
 int Slp::constant(double v) {
@@ -188,7 +189,8 @@ OpCounts count_ops(const Slp& slp, const std::vector<int>& nodes) {
       case Op::kLog:
       case Op::kSqrt:
       case Op::kAbs:
-      case Op::kPow: ++c.other_calls; break;
+      case Op::kPow:
+      case Op::kTanh: ++c.other_calls; break;
       case Op::kConst:
       case Op::kInput: break;
     }

@@ -205,6 +205,11 @@ int SlpBuilder::var_node(int var) {
     case VarKind::kJointCos: node = trig_pair(false, v.index, false); break;
     case VarKind::kVelocity: node = qd(v.index); break;
     case VarKind::kInput: node = u(v.index); break;
+    case VarKind::kSmoothSign: {
+      const int arg = build_poly(v.args.at(0));
+      node = slp_.call(Op::kTanh, arg);
+      break;
+    }
     case VarKind::kTemp: throw std::logic_error("SlpBuilder: temporary variable in a Poly");
   }
   var_nodes_[var] = node;

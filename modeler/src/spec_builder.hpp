@@ -47,6 +47,10 @@ class SpecBuilder {
   /// A parameter may not share its name with a DH row (`row` = the row's index).
   void check_parameter_name(const std::string& row_name, std::size_t row) const;
   void read_rows(const YamlMap& root);                       // spec_rows.cpp
+  /// The row's `friction`: an expression (the viscous coefficient) or a mapping {viscous,
+  /// coulomb, smoothing, offset}; fills DhRow::friction, coulomb, smoothing, offset (defaults
+  /// 0, 0, 0.01, 0, with their keys).
+  void read_friction(const YamlMap& map, DhRow& row) const;
   Body read_body(const YamlEntry& link, const std::string& path) const;
   void read_inertia(const YamlEntry& entry, const std::string& path, Body& body) const;
   void read_sensors(const YamlMap& root);                    // spec_devices.cpp

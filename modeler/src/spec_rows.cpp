@@ -7,6 +7,7 @@ namespace {
 
 const std::vector<std::string> kRowKeys = {"name",  "type",     "a",        "d",   "alpha",
                                            "theta", "actuated", "friction", "link"};
+const std::vector<std::string> kFrictionKeys = {"viscous", "coulomb", "smoothing", "offset"};
 const std::vector<std::string> kLinkKeys = {"mass", "com", "inertia"};
 const std::vector<std::string> kInertiaKeys = {"xx", "yy", "zz", "xy", "xz", "yz"};
 
@@ -72,15 +73,44 @@ void SpecBuilder::read_rows(const YamlMap& root) {
                    std::string("'") + key + "' on the fixed row '" + row.name + "'");
         }
       }
-      row.friction = optional_expression(map, "friction");  // defaulted 0, keeps its key
     } else {
       row.actuated = map.boolean("actuated", false);
-      row.friction = optional_expression(map, "friction");
     }
+    read_friction(map, row);  // a fixed row: the defaults, which keep their keys
 
     if (const YamlEntry* link = map.find("link")) row.body = read_body(*link, map.path("link"));
     spec.rows.push_back(std::move(row));
   }
+}
+
+void SpecBuilder::read_friction(const YamlMap& map, DhRow& row) const {
+  const std::string path = map.path("friction");
+  const auto defaulted = [&](const std::string& key, const GiNaC::ex& value) {
+    SpecExpr e;
+    e.value = value;
+    e.where = SourceLocation{ctx.file(), 0, 0};
+    e.key = path + "." + key;
+    return e;
+  };
+  row.coulomb = defaulted("coulomb", 0);
+  row.smoothing = defaulted("smoothing", GiNaC::numeric(1, 100));
+  row.offset = defaulted("offset", 0);
+  const YamlEntry* entry = map.find("friction");
+  if (entry == nullptr || entry->value.IsScalar()) {
+    row.friction = optional_expression(map, "friction");  // the viscous coefficient, or 0
+    return;
+  }
+  if (!entry->value.IsMap()) {
+    ctx.fail(entry->value_at, path,
+             "a viscous coefficient or a mapping {viscous, coulomb, smoothing, offset}",
+             describe(entry->value));
+  }
+  const YamlMap f(ctx, *entry, path, kFrictionKeys,
+                  "a friction mapping {viscous, coulomb, smoothing, offset}");
+  row.friction = optional_expression(f, "viscous");
+  if (f.find("coulomb") != nullptr) row.coulomb = optional_expression(f, "coulomb");
+  if (f.find("smoothing") != nullptr) row.smoothing = optional_expression(f, "smoothing");
+  if (f.find("offset") != nullptr) row.offset = optional_expression(f, "offset");
 }
 
 Body SpecBuilder::read_body(const YamlEntry& entry, const std::string& path) const {

@@ -67,6 +67,18 @@ void SpecBuilder::check_values() const {
       ctx.fail(place(row.friction, row.where), row.friction.key,
                "a viscous friction coefficient >= 0", shown(row.friction, b) + override_note({&row.friction}));
     }
+    const double fc = evaluate_with(row.coulomb, values);
+    if (fc < 0) {
+      ctx.fail(place(row.coulomb, row.where), row.coulomb.key, "a Coulomb friction torque >= 0",
+               shown(row.coulomb, fc) + override_note({&row.coulomb}));
+    }
+    const double v = evaluate_with(row.smoothing, values);
+    if (!(v > 0)) {
+      ctx.fail(place(row.smoothing, row.where), row.smoothing.key,
+               "a smoothing velocity > 0 (rad/s, of the smooth sign tanh(qd / v))",
+               shown(row.smoothing, v) + override_note({&row.smoothing}));
+    }
+    evaluate_with(row.offset, values);
     if (!row.body) continue;
     const Body& body = *row.body;
     const double m = evaluate_with(body.mass, values);

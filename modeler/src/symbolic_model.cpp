@@ -57,7 +57,13 @@ SymbolicModel derive(const ModelSpec& spec, const DeriveOptions& options) {
     M.u.push_back(GiNaC::symbol("u" + std::to_string(M.u.size())));
   }
   M.m = static_cast<int>(M.u.size());
-  for (int k = 0; k < n; ++k) M.friction.push_back(spec.rows[jr[k]].friction.value);
+  for (int k = 0; k < n; ++k) {
+    const DhRow& row = spec.rows[jr[k]];
+    M.friction.push_back(row.friction.value);
+    M.coulomb.push_back(row.coulomb.value);
+    M.smoothing.push_back(row.smoothing.value);
+    M.offset.push_back(row.offset.value);
+  }
 
   const Kinematics kin = forward_kinematics(spec, B);
   for (const matrix& F : kin.frames) M.frame_origins.push_back({F(0, 3), F(1, 3), F(2, 3)});
@@ -109,6 +115,8 @@ SymbolicModel derive(const ModelSpec& spec, const DeriveOptions& options) {
     M.h.push_back(hi.expand());
     M.g.push_back(B.diff_q(M.U, i));
     ex Qi = -M.friction[i] * M.qd[i];
+    if (!M.coulomb[i].is_zero()) Qi -= M.coulomb[i] * GiNaC::tanh(M.qd[i] / M.smoothing[i]);
+    if (!M.offset[i].is_zero()) Qi += M.offset[i];
     for (int j = 0; j < M.m; ++j)
       if (M.input_joint[j] == i) Qi += M.u[j];
     M.Q.push_back(Qi);

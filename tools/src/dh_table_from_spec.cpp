@@ -24,6 +24,11 @@ DhTable to_dh_table(const ModelSpec& spec) {
     out.alpha = eval(row.alpha);
     out.theta = eval(row.theta);
     out.friction = out.revolute ? eval(row.friction) : 0.0;
+    if (out.revolute) {
+      out.coulomb = eval(row.coulomb);
+      out.smoothing = eval(row.smoothing);
+      out.offset = eval(row.offset);
+    }
     if (row.body) {
       out.has_body = true;
       out.body.mass = eval(row.body->mass);

@@ -82,6 +82,7 @@ double ProgramModel::evaluate(KernelId kernel, const double* q, const double* qd
       case Op::kSqrt: v = std::sqrt(r[n.a]); break;
       case Op::kAbs: v = std::fabs(r[n.a]); break;
       case Op::kPow: v = std::pow(r[n.a], n.value); break;
+      case Op::kTanh: v = std::tanh(r[n.a]); break;
     }
     r[id] = v;
   }

@@ -211,7 +211,7 @@ VerifyReport verify_model(const ModelSpec& spec, const VerifyOptions& options) {
       for (const std::string& o : options.compiled_overrides) ov.push_back(parse_override(o));
       ModelSpec for_code = parse_spec(spec.source_text, spec.source_path, ov);
       ModelSpec frictionless = for_code;
-      for (DhRow& r : frictionless.rows) r.friction.value = 0;
+      for (DhRow& r : frictionless.rows) r.friction.value = r.coulomb.value = r.offset.value = 0;
       compiled = std::make_unique<CompiledModel>(
           for_code, frictionless,
           options.compiler.empty() ? default_compiler() : options.compiler, dir);

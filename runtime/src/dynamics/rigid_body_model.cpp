@@ -71,7 +71,8 @@ Matrix3d skew(const Vector3d& v) {
 
 bool finite_row(const ChainRow& r) {
   bool ok = std::isfinite(r.a) && std::isfinite(r.d) && std::isfinite(r.alpha) &&
-            std::isfinite(r.theta) && std::isfinite(r.friction) && std::isfinite(r.body.mass);
+            std::isfinite(r.theta) && std::isfinite(r.friction) && std::isfinite(r.coulomb) &&
+            std::isfinite(r.smoothing) && std::isfinite(r.offset) && std::isfinite(r.body.mass);
   for (double x : r.body.com) ok = ok && std::isfinite(x);
   for (double x : r.body.inertia) ok = ok && std::isfinite(x);
   return ok;
@@ -86,6 +87,9 @@ RigidBodyModel::RigidBodyModel(const DhTable& chain) : chain_(chain) {
   if (!std::isfinite(chain_.gravity)) throw std::invalid_argument("RigidBodyModel: gravity");
   B_ = Eigen::MatrixXd::Zero(n_, m);
   b_ = Eigen::VectorXd::Zero(n_);
+  fc_ = Eigen::VectorXd::Zero(n_);
+  vs_ = Eigen::VectorXd::Ones(n_);
+  tau0_ = Eigen::VectorXd::Zero(n_);
   row_joint_.assign(chain_.rows.size(), -1);
   inertia_.assign(n, Matrix6d::Zero());
 
@@ -106,6 +110,12 @@ RigidBodyModel::RigidBodyModel(const DhTable& chain) : chain_(chain) {
       joint_row_.push_back(static_cast<int>(i));
       acc = dh_post(row, chain_.modified_dh);  // frame i in J_k
       b_(k) = row.friction;
+      if (row.coulomb != 0 && !(row.smoothing > 0))
+        throw std::invalid_argument("RigidBodyModel: row " + std::to_string(i) + " (" + row.name +
+                                    ") has Coulomb friction with a smoothing velocity <= 0");
+      fc_(k) = row.coulomb;
+      vs_(k) = row.smoothing;
+      tau0_(k) = row.offset;
       if (row.actuated) B_(k, j++) = 1.0;
     } else {
       acc = acc * dh_matrix(row, row.theta, chain_.modified_dh);
@@ -270,6 +280,9 @@ void RigidBodyModel::generalized_forces(const ConstVecRef& qd, const ConstVecRef
   detail::require_size("RigidBodyModel::generalized_forces", "Q", Q, n_);
   Q.noalias() = B_ * u;
   Q -= b_.cwiseProduct(qd);
+  for (int k = 0; k < n_; ++k)
+    if (fc_(k) != 0) Q(k) -= fc_(k) * std::tanh(qd(k) / vs_(k));
+  Q += tau0_;
 }
 
 void RigidBodyModel::forward_dynamics(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,

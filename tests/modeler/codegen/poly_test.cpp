@@ -76,5 +76,29 @@ TEST(Poly, NonPolynomialParameterPartsBecomeAtoms) {
   EXPECT_EQ(to_text(p, T.t), "cos(a0) + pow(m2,0.5)*sin(theta2)");
 }
 
+// tanh of the velocities (the smooth sign of Coulomb friction) is a state variable of its own;
+// tanh of an angle or of a velocity mixed with an angle is not.
+TEST(Poly, TanhOfVelocitiesIsASmoothSignVariable) {
+  Table T;
+  const GiNaC::ex s = GiNaC::tanh(T.v / T.a1);
+  const Poly p = to_poly(-T.m2 * s + T.m2 * T.v, T.t);
+  ASSERT_EQ(p.terms.size(), 2u);
+  int sign_var = -1;
+  for (const Term& t : p.terms)
+    for (const Factor& f : t.factors)
+      if (T.t[f.var].kind == VarKind::kSmoothSign) sign_var = f.var;
+  ASSERT_GE(sign_var, 0);
+  EXPECT_TRUE(is_state_kind(VarKind::kSmoothSign));
+  EXPECT_EQ(T.t[sign_var].text, "tanh(a1^(-1)*dtheta2)");
+  EXPECT_EQ(T.t[sign_var].function, "tanh");
+  // Its derivative (1 − tanh²)/v is a polynomial in the same variable, found again by key.
+  const Poly d = to_poly(s.diff(T.v), T.t);
+  EXPECT_EQ(to_text(d, T.t), "a1^(-1) - a1^(-1)*tanh(a1^(-1)*dtheta2)^2");
+  EXPECT_THROW(to_poly(GiNaC::tanh(T.s), T.t), std::invalid_argument);
+  EXPECT_THROW(to_poly(GiNaC::tanh(T.v + T.s), T.t), std::invalid_argument);
+  // tanh of parameters stays an atom.
+  EXPECT_EQ(T.t[to_poly(GiNaC::tanh(T.a0), T.t).terms[0].factors[0].var].kind, VarKind::kAtom);
+}
+
 }  // namespace
 }  // namespace furuta

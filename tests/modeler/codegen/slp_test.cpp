@@ -62,6 +62,8 @@ TEST(Slp, CallsAreOperationsOfTheirOwn) {
   EXPECT_EQ(call_op("sin"), Op::kCallSin);
   EXPECT_EQ(call_op("pow"), Op::kPow);
   EXPECT_STREQ(call_name(Op::kAbs), "abs");
+  EXPECT_EQ(call_op("tanh"), Op::kTanh);
+  EXPECT_STREQ(call_name(Op::kTanh), "tanh");
   EXPECT_THROW(call_op("atan2"), std::invalid_argument);
   EXPECT_THROW(s.call(Op::kAdd, p), std::invalid_argument);
   // Equal calls are shared; a different function or exponent is a different node.

@@ -371,6 +371,47 @@ TEST(SpecErrors, OtherNegativeValues) {
                     "'-g' = -9.81");
 }
 
+// The friction mapping {viscous, coulomb, smoothing, offset} (docs/spec-format.md, "Friction").
+TEST(SpecErrors, FrictionMapping) {
+  // Column of a flow-mapping key or value on line 22: "    friction: {" is 15 characters.
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: {viscous: 1e-6, colomb: 0.01}"}})), 22, 31,
+                    "dh[2].friction.colomb", "did you mean 'coulomb'?", "unknown key 'colomb'");
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: {viscus: 1e-6}"}})), 22, 16,
+                    "dh[2].friction.viscus", "did you mean 'viscous'?", "unknown key 'viscus'");
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: {coulomb: 0.01, smoothng: 0.1}"}})), 22, 31,
+                    "dh[2].friction.smoothng", "did you mean 'smoothing'?", "unknown key 'smoothng'");
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: {stiction: 0.1}"}})), 22, 16,
+                    "dh[2].friction.stiction", "viscous, coulomb, smoothing, offset",
+                    "unknown key 'stiction'");
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: [1e-6, 0.01]"}})), 22, 15, "dh[2].friction",
+                    "a viscous coefficient or a mapping {viscous, coulomb, smoothing, offset}",
+                    "a list");
+  // Values, at the offending expression (block mapping on lines 22–24, link moved down).
+  const auto block = [](const std::string& line23) {
+    std::map<int, std::string> r = {{22, "    friction:"}, {23, line23},
+                                    {24, "    link: {mass: m2, com: [-0.3, 0, 0], inertia: {yy: I2, zz: I2}}"},
+                                    {25, ""}, {26, ""}};
+    return spec(r);
+  };
+  EXPECT_SPEC_ERROR(error_of(block("      coulomb: -m2/10")), 23, 16, "dh[2].friction.coulomb",
+                    "a Coulomb friction torque >= 0", "'-m2/10' = -0.01");
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: {coulomb: 0.01, smoothing: 0}"}})), 22, 42,
+                    "dh[2].friction.smoothing", "a smoothing velocity > 0", "0");
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: {coulomb: 0.01, smoothing: -a0}"}})), 22,
+                    42, "dh[2].friction.smoothing", "a smoothing velocity > 0", "'-a0' = -0.3");
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: {viscous: -0.1, offset: 0.2}"}})), 22, 25,
+                    "dh[2].friction.viscous", "a viscous friction coefficient >= 0", "-0.1");
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: {offset: 1/0}"}})), 22, 25,
+                    "dh[2].friction.offset", "a defined value", "division by zero");
+  // An override that makes the Coulomb torque negative is named in the message.
+  EXPECT_SPEC_ERROR(error_of(spec({{22, "    friction: {coulomb: m2}"}}), {{"m2", "-1"}}), 22, 25,
+                    "dh[2].friction.coulomb", "a Coulomb friction torque >= 0",
+                    "'m2' = -1 (with --set m2=-1)");
+  // The mapping on a fixed row is an error like any friction there.
+  EXPECT_SPEC_ERROR(error_of(spec({{18, "    friction: {coulomb: 0.1}"}})), 18, 5, "dh[1].friction",
+                    "no 'friction' on a fixed row", "the fixed row 'pivot'");
+}
+
 TEST(SpecErrors, DerivedParameterCycle) {
   EXPECT_SPEC_ERROR(error_of(spec({{8, "  a1: 2*I2"}})), 8, 7, "parameters.a1",
                     "a value that does not depend on itself", "the dependency cycle a1 -> I2 -> a1");

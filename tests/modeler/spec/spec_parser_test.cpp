@@ -222,6 +222,11 @@ dh:
   EXPECT_TRUE(r.theta.value.is_equal(GiNaC::Pi / 18));
   EXPECT_TRUE(r.a.value.is_zero());
   EXPECT_TRUE(r.friction.value.is_zero());
+  // Without a friction mapping: no Coulomb friction, no offset, the default smoothing.
+  EXPECT_TRUE(r.coulomb.value.is_zero());
+  EXPECT_TRUE(r.offset.value.is_zero());
+  EXPECT_TRUE(r.smoothing.value.is_equal(GiNaC::numeric(1, 100)));
+  EXPECT_EQ(r.coulomb.key, "dh[0].friction.coulomb");
   EXPECT_TRUE(r.body->com[2].value.is_zero());
   EXPECT_TRUE(r.body->inertia[0][1].value.is_equal(GiNaC::numeric(1, 2)));
   EXPECT_EQ(r.body->inertia[0][1].key, "dh[0].link.inertia[0][1]");

@@ -6,3 +6,11 @@ foreach(test IN ITEMS trig_basis_test closed_form_test equivalence_test invarian
                   energy_conservation_test general_chain_test)
   furuta_add_gtest(${test} SOURCES ${test}.cpp LIBS ${FURUTA_PHYSICS_LIBS})
 endforeach()
+
+# Coulomb friction and torque offsets (single_coulomb.yaml): the model generated at build time,
+# warning-free like the committed models, against the program, the symbolic model and
+# RigidBodyModel; Jacobians; the energy balance.
+furuta_add_model(single_coulomb SPEC single_coulomb.yaml)
+target_compile_options(single_coulomb PRIVATE ${FURUTA_WARNINGS} -Werror)
+furuta_add_gtest(coulomb_friction_test SOURCES coulomb_friction_test.cpp
+                 LIBS ${FURUTA_PHYSICS_LIBS} single_coulomb)

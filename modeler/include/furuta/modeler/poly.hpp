@@ -30,6 +30,10 @@ enum class VarKind : int {
   kVelocity = 8,      ///< q̇_k (index = joint)
   kInput = 9,         ///< u_j (index = input)
   kTemp = 10,         ///< an intermediate of generated code
+  /// tanh of a polynomial in the velocities: the smooth sign tanh(q̇_k / v_k) of Coulomb
+  /// friction (SymbolicModel::Q). A state variable; its definition is `args[0]`, its order
+  /// the canonical text, as for atoms.
+  kSmoothSign = 11,
 };
 
 struct Poly;
@@ -78,6 +82,8 @@ class VarTable {
   bool less(int a, int b) const;
   /// Finds or creates the atom with this definition.
   int atom(const std::string& function, std::vector<Poly> args, const GiNaC::numeric& exponent);
+  /// Finds or creates the kSmoothSign variable tanh(arg).
+  int smooth_sign(Poly arg);
 
  private:
   std::vector<Var> vars_;
@@ -86,8 +92,10 @@ class VarTable {
 };
 
 /// Converts an expression (expanded here) to a Poly. Symbols must be registered; anything
-/// non-polynomial free of registered state symbols becomes an atom. Throws
-/// std::invalid_argument for unregistered symbols or state variables inside a function.
+/// non-polynomial free of registered state symbols becomes an atom; tanh of an expression of
+/// the velocities (and parameters) becomes a kSmoothSign variable. Throws
+/// std::invalid_argument for unregistered symbols or state variables inside another function
+/// (or inside tanh together with angles or inputs).
 Poly to_poly(const GiNaC::ex& e, VarTable& table);
 
 Poly poly_add(const Poly& a, const Poly& b, const VarTable& table);
@@ -105,7 +113,7 @@ std::string to_latex(const Poly& p, const VarTable& table, VarPredicate is_group
 /// Rough cost of evaluating p: multiplications plus additions of the expanded form.
 int poly_cost(const Poly& p);
 
-/// True for sin/cos/velocity/input variables (the state part of a term).
+/// True for sin/cos/velocity/input/smooth-sign variables (the state part of a term).
 bool is_state_kind(VarKind k);
 
 }  // namespace furuta

@@ -40,12 +40,13 @@ enum class Op : std::uint8_t {
   kSqrt,     ///< std::sqrt(a)
   kAbs,      ///< std::abs(a)
   kPow,      ///< std::pow(a, value): a real power, the exponent in `value`
+  kTanh,     ///< std::tanh(a): also of velocities, the smooth sign of Coulomb friction
 };
 
-/// The <cmath> name of a call operation (kCallSin … kPow), e.g. "tan" or "pow".
+/// The <cmath> name of a call operation (kCallSin … kTanh), e.g. "tan" or "pow".
 const char* call_name(Op op);
 /// The call operation of a function name as GiNaC spells it ("sin", "tan", "exp", "log",
-/// "abs", "sqrt", "pow"); throws std::invalid_argument for any other name.
+/// "abs", "sqrt", "pow", "tanh"); throws std::invalid_argument for any other name.
 Op call_op(const std::string& function);
 
 struct SlpNode {
@@ -73,7 +74,7 @@ class Slp {
   int neg(int a);
   int sin(int a);
   int cos(int a);
-  /// A call operation (kCallSin … kPow) of a; `exponent` for kPow only.
+  /// A call operation (kCallSin … kTanh) of a; `exponent` for kPow only.
   int call(Op op, int a, double exponent = 0.0);
 
   const SlpNode& node(int id) const { return nodes_[id]; }
@@ -96,7 +97,7 @@ struct OpCounts {
   int additions = 0;        ///< additions and subtractions
   int divisions = 0;
   int trigonometric = 0;    ///< sin and cos calls
-  int other_calls = 0;      ///< kCallSin … kPow: sqrt, pow with a non-integer exponent, …
+  int other_calls = 0;      ///< kCallSin … kTanh: sqrt, pow with a non-integer exponent, …
 };
 
 /// The nodes needed to compute `outputs`, in dependency (id) order.

@@ -2,7 +2,8 @@
 //
 // A spec describes a serial chain by its Denavit–Hartenberg (DH) table, one row per DH
 // row, each row a revolute joint or a fixed transform, with the inertial data of the rigid
-// body attached to that row's frame, viscous friction, sensors and the actuator.
+// body attached to that row's frame, friction (viscous, Coulomb, a torque offset), sensors and
+// the actuator.
 // The format is documented in docs/spec-format.md.
 //
 // Conventions (docs/conventions.md):
@@ -90,7 +91,11 @@ struct DhRow {
   bool actuated = false;   ///< revolute only: an input torque acts on this joint
   SpecExpr a, d, alpha;    ///< m, m, rad
   SpecExpr theta;          ///< fixed: the angle; revolute: offset added to q (default 0)
-  SpecExpr friction;       ///< revolute only: viscous coefficient b, torque −b q̇ (default 0)
+  /// Revolute only, the joint's friction torque −b q̇ − f_c tanh(q̇ / v) + τ0 (N·m):
+  SpecExpr friction;       ///< viscous coefficient b ≥ 0, N·m·s/rad (default 0)
+  SpecExpr coulomb;        ///< Coulomb friction torque f_c ≥ 0, N·m (default 0)
+  SpecExpr smoothing;      ///< velocity v > 0 of the smooth sign tanh(q̇ / v), rad/s (default 0.01)
+  SpecExpr offset;         ///< constant torque τ0, any sign, N·m (default 0)
   std::optional<Body> body;
   SourceLocation where;    ///< the row's mapping in the file
 };

@@ -8,7 +8,11 @@
 //    body's frame, I_b its inertia tensor about the centre of mass in that frame;
 //  - Christoffel terms h_ijk = ∂H_ij/∂q_k − ½ ∂H_jk/∂q_i and h_i = Σ_jk h_ijk q̇_j q̇_k;
 //  - g = ∂U/∂q with U = Σ_b m_b g z_b (z0 up, gravity along −z0);
-//  - Q_i = (B u)_i − b_i q̇_i: the input torques on the actuated joints and viscous friction;
+//  - Q_i = (B u)_i − b_i q̇_i − f_i tanh(q̇_i / v_i) + τ0_i: the input torques on the actuated
+//    joints, viscous friction b, Coulomb friction f with the smooth sign tanh(q̇ / v) (v the
+//    smoothing velocity; smooth, so that the integrators and the Jacobian ∂Q/∂q̇ see no jump),
+//    and a constant torque offset τ0. The Coulomb and offset terms are absent (not 0·…) when
+//    the spec leaves them out, so such a spec derives the expressions it always did;
 //  - T = ½ q̇ᵀ H q̇, U as above, E = T + U.
 // Every expression is in the normal form of TrigBasis (cumulative angles ψ), polynomial in
 // the parameter symbols, the basis symbols, the velocities q̇ and inputs u. q̈ is never
@@ -37,13 +41,16 @@ struct SymbolicModel {
   std::vector<int> input_joint;      ///< joint index driven by each input, size m
   std::vector<GiNaC::symbol> qd;     ///< velocity symbols q̇_k, size n
   std::vector<GiNaC::symbol> u;      ///< input symbols u_j, size m
-  std::vector<GiNaC::ex> friction;   ///< b_k, size n
+  std::vector<GiNaC::ex> friction;   ///< viscous b_k, size n
+  std::vector<GiNaC::ex> coulomb;    ///< Coulomb f_k (0 when not given), size n
+  std::vector<GiNaC::ex> smoothing;  ///< v_k of tanh(q̇_k / v_k) (default 1/100), size n
+  std::vector<GiNaC::ex> offset;     ///< torque offset τ0_k (0 when not given), size n
 
   GiNaC::matrix H;                   ///< n×n mass matrix
   std::vector<GiNaC::matrix> dH;     ///< ∂H/∂q_k, n matrices n×n (if derived)
   std::vector<GiNaC::ex> h;          ///< Coriolis/centrifugal vector, size n
   std::vector<GiNaC::ex> g;          ///< gravity vector ∂U/∂q, size n
-  std::vector<GiNaC::ex> Q;          ///< generalised forces B u − b∘q̇, size n
+  std::vector<GiNaC::ex> Q;          ///< generalised forces B u − b∘q̇ − f∘tanh(q̇/v) + τ0, size n
   GiNaC::ex T, U;                    ///< kinetic and potential energy
 
   /// Jacobians, [i][k]: ∂h_i/∂q_k, ∂h_i/∂q̇_k, ∂g_i/∂q_k (empty unless derived).

@@ -18,9 +18,11 @@
 //    I_xy = −∫xy dm, all in frame i) moves with frame i. A fixed row's body is rigidly
 //    attached to the closest preceding revolute row's body, or to the base when none precedes
 //    (then it only adds a constant to U).
-//  - Equations of motion  H(q) q̈ + h(q, q̇) + g(q) = Q,   Q = B u − b∘q̇,
+//  - Equations of motion  H(q) q̈ + h(q, q̇) + g(q) = Q,
+//    Q_k = (B u)_k − b_k q̇_k − f_k tanh(q̇_k / v_k) + τ0_k,
 //    n = num_joints() revolute rows, m = num_inputs(); B is n×m with B(k, j) = 1 when the j-th
-//    actuated revolute row is the k-th revolute row; b_k = friction of the k-th revolute row.
+//    actuated revolute row is the k-th revolute row; b_k, f_k, v_k, τ0_k = friction, coulomb,
+//    smoothing, offset of the k-th revolute row.
 //    h contains the Coriolis/centrifugal terms, g the gravity terms; friction is not in h.
 //  - State vector (state_derivative): x = [q_0, q̇_0, q_1, q̇_1, …] (2n), as in the thesis.
 //
@@ -108,6 +110,10 @@ class RigidBodyModel {
   const Eigen::MatrixXd& input_matrix() const { return B_; }
   /// b, length n, viscous friction coefficients of the revolute rows.
   const Eigen::VectorXd& friction() const { return b_; }
+  /// f, v, τ0, length n: Coulomb torques, smoothing velocities and torque offsets.
+  const Eigen::VectorXd& coulomb() const { return fc_; }
+  const Eigen::VectorXd& smoothing() const { return vs_; }
+  const Eigen::VectorXd& offset() const { return tau0_; }
 
   // --- Kinematics -----------------------------------------------------------------------
   /// World transforms of all frames, joint axes and centres of mass at q (length n), by
@@ -139,7 +145,7 @@ class RigidBodyModel {
   void gravity(RigidBodyData& d, const ConstVecRef& q, VecRef g) const;
   Eigen::VectorXd gravity(const Eigen::VectorXd& q) const;
 
-  /// Q = B u − b∘q̇ (length n) for inputs u (length m).
+  /// Q = B u − b∘q̇ − f∘tanh(q̇ / v) + τ0 (length n) for inputs u (length m).
   void generalized_forces(const ConstVecRef& qd, const ConstVecRef& u, VecRef Q) const;
 
   /// q̈ solving H q̈ = Q − h − g: H by CRBA, h + g by one RNEA pass, Cholesky (Eigen::LLT).
@@ -183,7 +189,7 @@ class RigidBodyModel {
   DhTable chain_;
   int n_ = 0;
   Eigen::MatrixXd B_;
-  Eigen::VectorXd b_;
+  Eigen::VectorXd b_, fc_, vs_, tau0_;
   std::vector<int> joint_row_;   // row index of revolute row k
   std::vector<int> row_joint_;   // per row: index of the moving body it belongs to, −1 = base
   // Constant part C_k of J_{k−1} → J_k: rotation (stored transposed) and translation.

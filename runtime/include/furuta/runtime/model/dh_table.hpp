@@ -7,8 +7,9 @@
 //  - A revolute row has θ_i = q_k + theta (its offset); a fixed row has θ_i = theta.
 //  - Each row may carry a rigid body: mass, centre of mass and inertia tensor about the
 //    centre of mass, both in that row's frame (frame i = after applying A_i).
-//  - q_k are the revolute rows in order; friction torque on joint k is −b_k q̇_k; the input
-//    u_j is a torque on the j-th actuated joint.
+//  - q_k are the revolute rows in order; friction torque on joint k is
+//    −b_k q̇_k − f_k tanh(q̇_k / v_k) + τ0_k (viscous, smoothed Coulomb, constant offset); the
+//    input u_j is a torque on the j-th actuated joint.
 #pragma once
 
 #include <array>
@@ -29,7 +30,10 @@ struct ChainRow {
   bool actuated = false;
   double a = 0.0, d = 0.0, alpha = 0.0;
   double theta = 0.0;     ///< offset (revolute) or angle (fixed), rad
-  double friction = 0.0;  ///< viscous coefficient, N·m·s/rad (revolute only)
+  double friction = 0.0;  ///< viscous coefficient b, N·m·s/rad (revolute only)
+  double coulomb = 0.0;   ///< Coulomb friction torque f ≥ 0, N·m (revolute only)
+  double smoothing = 0.01;  ///< v > 0 of the smooth sign tanh(q̇ / v), rad/s (revolute only)
+  double offset = 0.0;    ///< constant torque τ0 on the joint, N·m (revolute only)
   bool has_body = false;
   ChainBody body;
 };
