@@ -87,6 +87,14 @@ std::string doc_comment(const KernelInfo& k) {
   return s + "\n";
 }
 
+// Whether a joint has the Coulomb or offset term (the table's comment on Q names viscous
+// friction only, and stays as it is for models without them).
+bool has_coulomb_or_offset(const SymbolicModel& M) {
+  for (int k = 0; k < M.n; ++k)
+    if (!M.coulomb[k].is_zero() || !M.offset[k].is_zero()) return true;
+  return false;
+}
+
 // The call a Model wrapper makes: ns::name(arguments).
 std::string forwarding_call(const KernelInfo& k, const std::string& ns) {
   std::string s = std::string(k.scalar ? "return " : "") + ns + "::" + k.name + "(";
@@ -276,7 +284,10 @@ GeneratedFiles emit_cpp(const SymbolicModel& M, const Program& P, const EmitOpti
     const std::string body = w.body(c);
     counts[info.name] = c;
     sin_cos = sin_cos || w.used_sin_cos();
-    declarations.push_back(doc_comment(info) + signature(info, "", "", false, " noexcept;"));
+    std::string doc = doc_comment(info);
+    if (info.id == KernelId::kGeneralizedForces && has_coulomb_or_offset(M))
+      doc += "/// Here also Coulomb friction and torque offsets: Q -= fc .* tanh(qd ./ v), Q += tau0.\n";
+    declarations.push_back(doc + signature(info, "", "", false, " noexcept;"));
     definitions.push_back(signature(info, "", "", false, " noexcept {") + "\n" + body + "}");
     wrappers.push_back(signature(info, "  ", "static ", true, " noexcept {") + "\n    " +
                        forwarding_call(info, base) + "\n  }");

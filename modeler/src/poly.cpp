@@ -177,8 +177,10 @@ std::string factor_text(const Var& var, int exp, bool latex) {
   if (!var.latex_fn.empty()) {  // \sin^{2}\theta_{2}
     std::string s = var.latex_fn;
     if (exp != 1) s += "^{" + std::to_string(exp) + "}";
-    return s + (var.latex.find('+') != std::string::npos || var.latex.find('-') != std::string::npos
-                    ? "(" + var.latex + ")"
+    const bool bracket = var.kind == VarKind::kSmoothSign ||  // \tanh(100 \dot{\theta}_{2})
+                         var.latex.find('+') != std::string::npos ||
+                         var.latex.find('-') != std::string::npos;
+    return s + (bracket ? "(" + var.latex + ")"
                     : " " + var.latex);
   }
   std::string base = var.latex;

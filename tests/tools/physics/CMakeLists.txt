@@ -10,7 +10,11 @@ endforeach()
 # Coulomb friction and torque offsets (single_coulomb.yaml): the model generated at build time,
 # warning-free like the committed models, against the program, the symbolic model and
 # RigidBodyModel; Jacobians; the energy balance.
+# Also in float with the parameters baked in (the firmware's form).
 furuta_add_model(single_coulomb SPEC single_coulomb.yaml)
-target_compile_options(single_coulomb PRIVATE ${FURUTA_WARNINGS} -Werror)
+furuta_add_model(single_coulomb_float SPEC single_coulomb.yaml FLOAT BAKE_PARAMETERS)
+foreach(model IN ITEMS single_coulomb single_coulomb_float)
+  target_compile_options(${model} PRIVATE ${FURUTA_WARNINGS} -Werror)
+endforeach()
 furuta_add_gtest(coulomb_friction_test SOURCES coulomb_friction_test.cpp
-                 LIBS ${FURUTA_PHYSICS_LIBS} single_coulomb)
+                 LIBS ${FURUTA_PHYSICS_LIBS} single_coulomb single_coulomb_float)

@@ -5,7 +5,8 @@
 //
 // Sides compared, each independent of the others where it matters:
 //  - the formula above written out here with the spec's numbers (no spec parsing, no model);
-//  - the generated C++ (furuta_add_model at build time, compiled with -Werror);
+//  - the generated C++ (furuta_add_model at build time, compiled with -Werror; double with
+//    run-time parameters, and float with baked parameters);
 //  - the interpreted program (ProgramModel: the same Slp, run node by node);
 //  - the symbolic model evaluated by GiNaC (tanh by evalf; no code generation);
 //  - RigidBodyModel from the numeric DH table (CRBA / Newton–Euler, std::tanh; no GiNaC).
@@ -37,6 +38,7 @@
 #include "furuta/tools/program_model.hpp"
 #include "physics_test_util.hpp"
 #include "single_coulomb.hpp"
+#include "single_coulomb_float.hpp"
 
 namespace furuta {
 namespace {
@@ -126,6 +128,26 @@ TEST(CoulombFriction, SpecReadsTheMapping) {
   // The fixed row keeps the defaults.
   EXPECT_TRUE(spec.rows[1].coulomb.value.is_zero());
   EXPECT_TRUE((spec.rows[1].smoothing.value - GiNaC::numeric(1, 100)).is_zero());
+}
+
+// The float model with baked parameters: the same forces to float precision (the Coulomb
+// and offset numbers are literals there). Bound: float rounding (6e-8) of terms up to ~5 N·m
+// in a Q as small as ~0.03 N·m is ~1e-5 relative at worst (measured ~1e-6).
+TEST(CoulombFriction, FloatBakedModelAgrees) {
+  using F = single_coulomb_float::Model;
+  const F::Parameters p{};
+  StateSampler s(99u);
+  double worst = 0;
+  for (int k = 0; k < kStates; ++k) {
+    const Sample x = sample(s, k);
+    const float qd[2] = {float(x.qd[0]), float(x.qd[1])}, u[1] = {float(x.u[0])};
+    float Q[2];
+    F::generalized_forces(qd, u, p, Q);
+    const VectorXd ref = formula_Q(VectorXd(Eigen::Vector2d(qd[0], qd[1])), u[0]);
+    worst = std::max(worst, rel_err(vec2(Q[0], Q[1]), ref, kFloor));
+  }
+  std::printf("  float baked Q vs formula %.2e\n", worst);
+  EXPECT_LT(worst, 1e-5);
 }
 
 // RigidBodyModel, given a table directly, refuses a smooth sign it cannot evaluate.

@@ -10,7 +10,8 @@
 //  - physics: H symmetric positive definite; Ḣ − 2C skew-symmetric (C from Christoffel
 //    symbols); h = C q̇; dE/dt = q̇ᵀQ;
 //  - analytic Jacobians ∂f/∂x, ∂f/∂u of the generated code against central differences;
-//  - energy conservation: the friction-free, torque-free generated model integrated by
+//  - energy conservation: the friction-free (viscous, Coulomb and offset terms zero),
+//    torque-free generated model integrated by
 //    CVODE (BDF, rtol = atol = 1e−12, analytic Jacobian) for 10 s: relative drift;
 //  - the generated files compile without warnings under -Wall -Wextra -Wpedantic.
 #pragma once
