@@ -280,9 +280,12 @@ void RigidBodyModel::generalized_forces(const ConstVecRef& qd, const ConstVecRef
   detail::require_size("RigidBodyModel::generalized_forces", "Q", Q, n_);
   Q.noalias() = B_ * u;
   Q -= b_.cwiseProduct(qd);
-  for (int k = 0; k < n_; ++k)
+  // Only the joints that have them: a model without changes none of its numbers (not even
+  // the sign of a zero).
+  for (int k = 0; k < n_; ++k) {
     if (fc_(k) != 0) Q(k) -= fc_(k) * std::tanh(qd(k) / vs_(k));
-  Q += tau0_;
+    if (tau0_(k) != 0) Q(k) += tau0_(k);
+  }
 }
 
 void RigidBodyModel::forward_dynamics(RigidBodyData& d, const ConstVecRef& q, const ConstVecRef& qd,

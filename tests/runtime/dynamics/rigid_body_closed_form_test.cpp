@@ -181,6 +181,31 @@ TEST(RigidBodyClosedForm, FurutaForwardDynamicsWithFrictionAndInput) {
   EXPECT_LT((rb.forward_dynamics_aba(q, qd, u) - expected).norm(), 1e-12);
 }
 
+TEST(RigidBodyClosedForm, FurutaCoulombFrictionAndOffsets) {
+  // Q_k = (B u)_k − b_k q̇_k − f_k tanh(q̇_k / v_k) + τ0_k, the same in both forward dynamics.
+  const FurutaParams p;
+  DhTable chain = furuta_chain(p);
+  chain.rows[0].coulomb = 0.2, chain.rows[0].smoothing = 0.05, chain.rows[0].offset = -0.03;
+  chain.rows[2].coulomb = 0.01, chain.rows[2].offset = 0.002;  // default smoothing 0.01
+  RigidBodyModel rb(chain);
+  EXPECT_EQ(rb.coulomb(), Eigen::Vector2d(0.2, 0.01));
+  EXPECT_EQ(rb.smoothing(), Eigen::Vector2d(0.05, 0.01));
+  EXPECT_EQ(rb.offset(), Eigen::Vector2d(-0.03, 0.002));
+  const Eigen::Vector2d q(0.4, 2.0), qd(-0.02, 0.004);
+  const VectorXd u = VectorXd::Constant(1, 0.7);
+  const VectorXd Q = Eigen::Vector2d(0.7 - 0.1 * qd(0) - 0.2 * std::tanh(qd(0) / 0.05) - 0.03,
+                                     -1e-6 * qd(1) - 0.01 * std::tanh(qd(1) / 0.01) + 0.002);
+  VectorXd Qrb(2);
+  rb.generalized_forces(qd, u, Qrb);
+  EXPECT_LT((Qrb - Q).cwiseAbs().maxCoeff(), 1e-15);
+  const VectorXd expected = rb.mass_matrix(q).ldlt().solve(Q - rb.bias(q, qd) - rb.gravity(q));
+  EXPECT_LT((rb.forward_dynamics(q, qd, u) - expected).norm(), 1e-12);
+  EXPECT_LT((rb.forward_dynamics_aba(q, qd, u) - expected).norm(), 1e-12);
+  // Coulomb friction needs a positive smoothing velocity.
+  chain.rows[2].smoothing = -0.01;
+  EXPECT_THROW(RigidBodyModel{chain}, std::invalid_argument);
+}
+
 TEST(RigidBodyClosedForm, ModifiedDhPlanarPendulum) {
   // Modified DH: the joint turns about z of its own frame. Row 1 fixed [α = 90°] (frame 1 =
   // Rx(90°), z1 = (0, −1, 0)); row 2 revolute [a = 0, α = 0, θ = q] turns about z1 itself;
