@@ -61,9 +61,9 @@ class Progress {
  public:
   explicit Progress(bool on) : on_(on), start_(std::chrono::steady_clock::now()) {}
   void update(long done, long total) {
-    if (first_ < 0) first_ = done;
-    if (!on_) return;
     const auto now = std::chrono::steady_clock::now();
+    if (first_ < 0) first_ = done, start_ = now;  // the rate of the runs, not of the model's build
+    if (!on_) return;
     if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
     last_ = now;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
@@ -172,8 +172,9 @@ int run(const Options& o) {
     return 0;
   }
   if (!o.quiet) {
-    std::printf("%ld runs (%ld resumed) in %.1f s: %.1f runs/s on %d threads, %s model\n", rep.total, rep.resumed, seconds,
-                double(rep.ran) / std::max(seconds, 1e-9), threads, rep.backend.c_str());
+    std::printf("%ld runs (%ld resumed) in %.1f s (%.1f s building the model and the controller): %.1f runs/s on %d threads, %s model\n",
+                rep.total, rep.resumed, seconds, rep.setup_seconds, double(rep.ran) / std::max(seconds - rep.setup_seconds, 1e-9),
+                threads, rep.backend.c_str());
     if (so.shard) {
       for (const std::string& f : rep.written) std::printf("wrote %s\n", f.c_str());
     } else {

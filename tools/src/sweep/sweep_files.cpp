@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -121,7 +122,9 @@ SweepReport run_sweep(const Study& study, const SweepOptions& o) {
     if (first.find(" backend=compiled ") != std::string::npos) backend = ModelBackend::kCompiled;
     if (first.find(" backend=interpreted ") != std::string::npos) backend = ModelBackend::kInterpreted;
   }
+  const auto setup_start = std::chrono::steady_clock::now();
   const StudyRunner runner(study, backend);
+  rep.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
   // Stopped while the model was built (Ctrl-C or scancel reach the compiler too, and auto
   // would then fall back to the interpreter): nothing is started, nothing written.
   if (o.stop && o.stop->load()) return rep;

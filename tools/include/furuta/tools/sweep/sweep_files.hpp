@@ -57,6 +57,7 @@ struct SweepReport {
   long ran = 0;           ///< runs done now
   bool complete = false;  ///< every run of the part is done and the results are written
   std::string backend;
+  double setup_seconds = 0;           ///< building the model and the nominal design (wall)
   std::vector<std::string> written;   ///< files written
   std::vector<std::string> warnings;  ///< e.g. a plot gnuplot could not draw
   std::vector<RunRow> rows;           ///< every row, when complete (empty for a finished part found as it was)
