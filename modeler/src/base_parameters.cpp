@@ -228,54 +228,76 @@ BaseParameters find_base_parameters(const Regressor& R, const BaseParameterOptio
   for (double& v : geo2) v *= 2;
   const Eigen::MatrixXd beta2 = beta_at(geo2, o.seed + 2);
 
-  // 4. Degrees, then a fit at random geometries.
-  Eigen::MatrixXi degree = Eigen::MatrixXi::Constant(ns, nd, -1);  // −1: not a polynomial
-  int max_monomials = 1;
+  // 4. The monomials to fit: of the degree read off the scaling when β is homogeneous,
+  //    otherwise (numbers in the DH table that do not scale) every monomial of degree ≤ 2.
+  //    Then a fit at random geometries, rational coefficients, checks at other geometries.
+  std::vector<std::vector<int>> upto2;
+  for (int d = 0; d <= 2 && !geo.empty(); ++d) {
+    std::vector<int> cur;
+    monomials(static_cast<int>(geo.size()), d, cur, upto2);
+  }
+  if (geo.empty()) upto2.push_back({});
+  std::vector<std::vector<std::vector<std::vector<int>>>> basis(
+      ns, std::vector<std::vector<std::vector<int>>>(nd));
+  std::vector<std::vector<bool>> is_zero(ns, std::vector<bool>(nd, false));
+  size_t max_monomials = 1;
   for (int j = 0; j < ns; ++j)
     for (int k = 0; k < nd; ++k) {
-      if (beta0(j, k) == 0) {
-        degree(j, k) = beta2(j, k) == 0 ? 0 : -1;
+      if (beta0(j, k) == 0 && beta2(j, k) == 0) {
+        is_zero[j][k] = true;
         continue;
       }
-      const double r = beta2(j, k) / beta0(j, k);
-      if (r <= 0) continue;
-      const double d = std::log2(r);
-      const int di = static_cast<int>(std::lround(d));
-      if (std::abs(d - di) > 1e-6 || di < 0 || di > 6) continue;
-      degree(j, k) = di;
-      std::vector<std::vector<int>> mons;
-      std::vector<int> cur;
-      if (!geo.empty()) monomials(static_cast<int>(geo.size()), di, cur, mons);
-      max_monomials = std::max<int>(max_monomials, static_cast<int>(mons.size()));
+      std::vector<std::vector<int>>& mons = basis[j][k];
+      const double r = beta0(j, k) != 0 ? beta2(j, k) / beta0(j, k) : 0;
+      const double d = r > 0 ? std::log2(r) : -1;
+      const long di = std::lround(d);
+      if (r > 0 && std::abs(d - di) < 1e-9 && di >= 0 && di <= 4) {
+        std::vector<int> cur;
+        if (geo.empty()) mons.push_back({});
+        else monomials(static_cast<int>(geo.size()), static_cast<int>(di), cur, mons);
+      } else {
+        mons = upto2;
+      }
+      max_monomials = std::max(max_monomials, mons.size());
     }
-  const int fit_samples = max_monomials + 2, check_samples = 2;
+  const int fit_samples = static_cast<int>(max_monomials) + 2, check_samples = 2;
   std::mt19937 rng(o.seed + 3);
   std::uniform_real_distribution<double> factor(0.5, 1.5);
   std::vector<std::vector<double>> geos;
   std::vector<Eigen::MatrixXd> betas;
-  for (int s = 0; s < fit_samples + check_samples; ++s) {
+  for (int s = 0; s < fit_samples + check_samples && consistent && !geo.empty(); ++s) {
     std::vector<double> g(geo0);
     for (double& v : g) v = (v == 0 ? 0.2 : v) * factor(rng);
     geos.push_back(g);
     betas.push_back(beta_at(g, o.seed + 10 + static_cast<unsigned>(s)));
   }
-  if (!consistent) degree.setConstant(-1);  // the spec's geometry is special: keep numbers
+  if (geo.empty()) {  // nothing to vary: β is the number it is at the spec's geometry
+    for (int s = 0; s < fit_samples + check_samples; ++s) {
+      geos.push_back({});
+      betas.push_back(beta0);
+    }
+  }
 
+  constexpr double kRational = 1e-10;  // relative; a spurious p/q (q ≤ 10⁴) is off by ~1/q²
+  auto agrees = [](double a, double b) {
+    return std::abs(a - b) <= kRational * std::max(1.0, std::abs(b));
+  };
   std::vector<std::vector<ex>> beta_ex(ns, std::vector<ex>(nd, 0));
   std::vector<std::vector<bool>> exact(ns, std::vector<bool>(nd, false));
   for (int j = 0; j < ns; ++j)
     for (int k = 0; k < nd; ++k) {
-      const int d = degree(j, k);
-      bool ok = false;
+      if (is_zero[j][k]) {
+        bool zero_everywhere = true;
+        for (const Eigen::MatrixXd& b : betas) zero_everywhere = zero_everywhere && b(j, k) == 0;
+        exact[j][k] = zero_everywhere && consistent;
+        continue;
+      }
+      const std::vector<std::vector<int>>& mons = basis[j][k];
+      bool ok = consistent;
       ex poly = 0;
-      if (d >= 0 && beta0(j, k) == 0) {
-        ok = true;
-        for (const Eigen::MatrixXd& b : betas) ok = ok && b(j, k) == 0;
-      } else if (d >= 0 && !geo.empty()) {
-        std::vector<std::vector<int>> mons;
-        std::vector<int> cur;
-        monomials(static_cast<int>(geo.size()), d, cur, mons);
-        const int M = static_cast<int>(mons.size());
+      const int M = static_cast<int>(mons.size());
+      std::vector<std::pair<long, long>> rc(M, {0, 1});
+      if (ok) {
         Eigen::MatrixXd Phi(fit_samples, M);
         Eigen::VectorXd rhs(fit_samples);
         for (int s = 0; s < fit_samples; ++s) {
@@ -283,36 +305,28 @@ BaseParameters find_base_parameters(const Regressor& R, const BaseParameterOptio
           rhs[s] = betas[s](j, k);
         }
         const Eigen::VectorXd c = Phi.colPivHouseholderQr().solve(rhs);
-        ok = true;
-        std::vector<std::pair<long, long>> rc(M);
-        for (int m = 0; m < M && ok; ++m) {
-          rc[m] = {0, 1};
-          if (std::abs(c[m]) < 1e-8) continue;
-          ok = rational_approximation(c[m], 10000, 1e-7, rc[m].first, rc[m].second);
-        }
-        if (ok) {
-          auto eval = [&](const std::vector<double>& g) {
-            double v = 0;
-            for (int m = 0; m < M; ++m)
-              v += static_cast<double>(rc[m].first) / rc[m].second * monomial_value(mons[m], g);
-            return v;
-          };
-          auto agrees = [&](double a, double b) { return std::abs(a - b) <= 1e-8 * std::max(1.0, std::abs(b)); };
-          for (int s = fit_samples; s < fit_samples + check_samples; ++s)
-            ok = ok && agrees(eval(geos[s]), betas[s](j, k));
-          ok = ok && agrees(eval(geo0), beta0(j, k)) && agrees(eval(geo2), beta2(j, k));
-          for (int m = 0; m < M && ok; ++m) {
-            if (rc[m].first == 0) continue;
-            ex mono = GiNaC::numeric(rc[m].first, rc[m].second);
-            for (size_t i = 0; i < geo.size(); ++i) mono *= GiNaC::pow(geo[i], mons[m][i]);
-            poly += mono;
-          }
-        }
-      } else if (d == 0) {  // no geometry symbol: a constant
-        long a = 0, b = 1;
-        ok = rational_approximation(beta0(j, k), 10000, 1e-9, a, b);
-        poly = GiNaC::numeric(a, b);
+        for (int m = 0; m < M && ok; ++m)
+          if (std::abs(c[m]) > kRational)
+            ok = rational_approximation(c[m], 10000, kRational, rc[m].first, rc[m].second);
       }
+      if (ok) {
+        auto eval = [&](const std::vector<double>& g) {
+          double v = 0;
+          for (int m = 0; m < M; ++m)
+            v += static_cast<double>(rc[m].first) / rc[m].second * monomial_value(mons[m], g);
+          return v;
+        };
+        for (int s = 0; s < fit_samples + check_samples; ++s)
+          ok = ok && agrees(eval(geos[s]), betas[s](j, k));
+        ok = ok && agrees(eval(geo0), beta0(j, k)) && agrees(eval(geo2), beta2(j, k));
+      }
+      if (ok)
+        for (int m = 0; m < M; ++m) {
+          if (rc[m].first == 0) continue;
+          ex mono = GiNaC::numeric(rc[m].first, rc[m].second);
+          for (size_t i = 0; i < geo.size(); ++i) mono *= GiNaC::pow(geo[i], mons[m][i]);
+          poly += mono;
+        }
       exact[j][k] = ok;
       beta_ex[j][k] = ok ? poly : ex(beta0(j, k));
     }

@@ -1,7 +1,8 @@
 # The inertial-parameter regressor and its base parameters, against the generated kernels'
 # program (ProgramModel) and an independent rank computation; the generated base regressor
 # compiled at run time (it uses the private shared-library helpers of tools/src).
-foreach(test IN ITEMS regressor_test base_parameters_test emit_regressor_test)
+foreach(test IN ITEMS regressor_test base_parameters_test general_chain_regressor_test
+                  emit_regressor_test)
   furuta_add_gtest(${test} SOURCES ${test}.cpp LIBS furuta::tools)
 endforeach()
 target_include_directories(emit_regressor_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/src)

@@ -18,12 +18,16 @@
 //     into proximal inertias, as in the classic regrouping. |S| must equal the rank.
 //  3. β at the spec's geometry by least squares on the stacked columns of S.
 //  4. Exact β: the geometry symbols (every parameter in the DH a and d entries, and g) are
-//     varied; β is homogeneous in them (lengths and g scaled together, g = length/time²),
-//     its degree read off a scaling by 2; a polynomial of that degree is fitted to β at
-//     random geometries, its coefficients reconstructed as rationals (continued fractions),
-//     and it is accepted only if it reproduces β at geometries not used in the fit and at
-//     the spec's own. β that pass are exact (GiNaC expressions of the geometry symbols);
-//     the others keep their number at the spec's geometry (exact = false).
+//     varied. When the lengths are all symbols, β is homogeneous in them (lengths and g
+//     scaled together, g = length/time²) and its degree is read off a scaling by 2; otherwise
+//     (numbers in the table that do not scale) every monomial of degree ≤ 2 is a candidate.
+//     A polynomial in those monomials is fitted to β at random geometries, its coefficients
+//     reconstructed as rationals (continued fractions, denominators ≤ 10⁴, to 1e-10: a
+//     spurious p/q is off by about 1/q²), and it is accepted only if it reproduces β, to
+//     1e-10, at every sampled geometry, at geometries not used in the fit and at the spec's
+//     own. β that pass are exact (GiNaC expressions of the geometry symbols); the others
+//     (e.g. sin 15° of a twisted axis, which is no polynomial in the lengths) keep their
+//     number at the spec's geometry (exact = false).
 #pragma once
 
 #include <ginac/ginac.h>
