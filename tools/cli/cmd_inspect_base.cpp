@@ -24,7 +24,7 @@ std::string base_parameters_text(const ModelSpec& spec, const std::string& regre
   out << "Base parameters of " << spec.name << ": " << b.base.size() << " of " << r.p
       << " standard parameters (numerical rank " << b.rank << " of the regressor stacked at "
       << b.samples << " random states).\n";
-  out << "Geometry symbols:";
+  out << "Geometry symbols (DH lengths, gravity) the coefficients are written in:";
   for (const std::string& g : b.geometry) out << " " << g;
   out << "\n\n";
   for (size_t j = 0; j < b.base.size(); ++j) {
