@@ -120,7 +120,9 @@ std::vector<ex> regressor_parameter_expressions(const Regressor& R) {
   for (const RegressorParameter& P : R.parameters) {
     const DhRow& row = R.spec.rows[P.row];
     if (P.joint >= 0) {
-      pi.push_back(P.kind == RegressorParameterKind::kViscous ? row.friction.value : ex(0));
+      pi.push_back(P.kind == RegressorParameterKind::kViscous   ? row.friction.value
+                   : P.kind == RegressorParameterKind::kCoulomb ? row.coulomb.value
+                                                                : row.offset.value);
       continue;
     }
     const Body& b = *row.body;

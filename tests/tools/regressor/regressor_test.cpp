@@ -18,7 +18,8 @@ namespace furuta {
 namespace {
 
 ModelSpec example(const std::string& name) {
-  return load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/" + name + ".yaml");
+  const std::string dir = name == "single_coulomb" ? "/tests/tools/physics/" : "/examples/";
+  return load_spec(std::string(FURUTA_SOURCE_DIR) + dir + name + ".yaml");
 }
 
 void check_example(const std::string& name) {
@@ -31,6 +32,9 @@ void check_example(const std::string& name) {
   const auto t1 = std::chrono::steady_clock::now();
   const int n = r.n;
   ASSERT_EQ(n, model.num_joints());
+  // The smooth sign's velocity per joint (docs/spec-format.md, "Friction").
+  std::vector<double> smoothing;
+  for (int j : spec.joint_rows()) smoothing.push_back(spec.evaluate(spec.rows[static_cast<std::size_t>(j)].smoothing));
   ASSERT_EQ(r.p, static_cast<int>(pi.size()));
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-4, 4);
@@ -41,7 +45,9 @@ void check_example(const std::string& name) {
       q[i] = angle(rng);
       qd[i] = rate(rng);
       qdd[i] = rate(rng);
-      sigma[i] = std::tanh(qd[i]);  // fc = 0 in the examples: any value
+      // Half the states near rest, where the smooth sign turns.
+      if (s % 2) qd[i] *= 1e-2;
+      sigma[i] = std::tanh(qd[i] / smoothing[static_cast<std::size_t>(i)]);
     }
     Eigen::MatrixXd H(n, n);
     Eigen::VectorXd h(n), g(n), Q(n);
@@ -71,6 +77,8 @@ TEST(Regressor, MatchesTheDynamicsDouble) { check_example("furuta_double"); }
 TEST(Regressor, MatchesTheDynamicsDoubleRig) { check_example("furuta_double_rig"); }
 TEST(Regressor, MatchesTheDynamicsTriple) { check_example("furuta_triple"); }
 TEST(Regressor, MatchesTheDynamicsTripleRig) { check_example("furuta_triple_rig"); }
+// Coulomb friction and torque offsets on both joints (tests/tools/physics/single_coulomb.yaml).
+TEST(Regressor, MatchesTheDynamicsWithCoulombFrictionAndOffsets) { check_example("single_coulomb"); }
 
 // The parameter order and names of the header, and π from the spec's numbers by hand for
 // the single pendulum (thesis ch. 2 parameters).
