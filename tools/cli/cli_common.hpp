@@ -73,5 +73,6 @@ void add_place_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_identify_command(CLI::App& app);
 
 }  // namespace furuta::cli

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   furuta::cli::add_simulate_command(app);
   furuta::cli::add_plan_command(app);
   furuta::cli::add_sweep_command(app);
+  furuta::cli::add_identify_command(app);
   // A first word that is not an option must name a command ("furuta sweeps --help" would
   // otherwise print the general help and succeed).
   if (argc > 1 && argv[1][0] != '-') {
