@@ -78,21 +78,39 @@ std::string terminal(const std::string& file, int w, int h) {
                    " noenhanced font 'sans,10' background rgb 'white'\n";
 }
 
-std::string success_map(const Study& s, const std::vector<RunRow>& rows, const std::string& file) {
-  const int xi = axis_index(s, s.plot.x), yi = axis_index(s, s.plot.y), fi = axis_index(s, s.plot.facet);
-  const Categories cx = categories(s, xi);
-  const Categories cy = yi >= 0 ? categories(s, yi) : Categories{{""}, {0}, false, false, 0, 1, {0}};
-  const Categories cf = fi >= 0 ? categories(s, fi) : Categories{{""}, {0}, false, false, 0, 1, {0}};
-  // (facet, x, y) → (successes, runs)
+// The categories of axis `axis`, or, when the plot has no such axis (−1), one category named
+// `label` that every run falls in.
+Categories categories_or_one(const Study& s, int axis, const std::string& label) {
+  return axis >= 0 ? categories(s, axis) : Categories{{label}, {0}, false, false, 0, 1, {0}};
+}
+
+// The success map's counts: for each (facet, x, y) category, (successes, runs), other axes
+// pooled. Used by the picture and by the text table alike.
+struct SuccessGrid {
+  int xi, yi, fi;
+  Categories cx, cy, cf;
   std::map<std::tuple<int, int, int>, std::pair<long, long>> cells;
+};
+
+SuccessGrid success_grid(const Study& s, const std::vector<RunRow>& rows) {
+  const int xi = axis_index(s, s.plot.x), yi = axis_index(s, s.plot.y), fi = axis_index(s, s.plot.facet);
+  SuccessGrid g{xi, yi, fi, categories(s, xi), categories_or_one(s, yi, ""), categories_or_one(s, fi, ""), {}};
+  auto at = [](const Categories& c, int axis, const RunRow& r) {
+    return axis >= 0 ? c.of(r.values[static_cast<std::size_t>(axis)]) : 0;
+  };
   for (const RunRow& r : rows) {
-    const int f = fi >= 0 ? cf.of(r.values[static_cast<std::size_t>(fi)]) : 0;
-    const int x = cx.of(r.values[static_cast<std::size_t>(xi)]);
-    const int y = yi >= 0 ? cy.of(r.values[static_cast<std::size_t>(yi)]) : 0;
-    auto& c = cells[{f, x, y}];
+    auto& c = g.cells[{at(g.cf, fi, r), at(g.cx, xi, r), at(g.cy, yi, r)}];
     c.first += r.success;
     c.second += 1;
   }
+  return g;
+}
+
+std::string success_map(const Study& s, const std::vector<RunRow>& rows, const std::string& file) {
+  const SuccessGrid grid = success_grid(s, rows);
+  const int yi = grid.yi, fi = grid.fi;
+  const Categories &cx = grid.cx, &cy = grid.cy, &cf = grid.cf;
+  const auto& cells = grid.cells;
   // Cells of equal size say their rate; otherwise successes/runs.
   long cell_n = -1;
   bool same_n = true;
@@ -143,7 +161,7 @@ std::string times(const Study& s, const std::vector<RunRow>& rows, const std::st
   const bool swing = s.controller != ControllerKind::kBalance;
   const std::string what = swing ? "catch time" : "settling time";
   const int xi = axis_index(s, s.plot.x);
-  const Categories cx = xi >= 0 ? categories(s, xi) : Categories{{"all"}, {0}, false, false, 0, 1, {0}};
+  const Categories cx = categories_or_one(s, xi, "all");
   std::vector<std::vector<double>> by(cx.labels.size());
   std::vector<long> totals(cx.labels.size(), 0);
   std::vector<double> all;
@@ -189,18 +207,11 @@ std::string times(const Study& s, const std::vector<RunRow>& rows, const std::st
 }  // namespace
 
 std::string success_table(const Study& s, const std::vector<RunRow>& rows) {
-  const int xi = axis_index(s, s.plot.x), yi = axis_index(s, s.plot.y), fi = axis_index(s, s.plot.facet);
-  if (xi < 0) return "";
-  const Categories cx = categories(s, xi);
-  const Categories cy = yi >= 0 ? categories(s, yi) : Categories{{""}, {0}, false, false, 0, 1, {0}};
-  const Categories cf = fi >= 0 ? categories(s, fi) : Categories{{""}, {0}, false, false, 0, 1, {0}};
-  std::map<std::tuple<int, int, int>, std::pair<long, long>> cells;
-  for (const RunRow& r : rows) {
-    auto& c = cells[{fi >= 0 ? cf.of(r.values[static_cast<std::size_t>(fi)]) : 0, cx.of(r.values[static_cast<std::size_t>(xi)]),
-                     yi >= 0 ? cy.of(r.values[static_cast<std::size_t>(yi)]) : 0}];
-    c.first += r.success;
-    c.second += 1;
-  }
+  if (axis_index(s, s.plot.x) < 0) return "";
+  const SuccessGrid grid = success_grid(s, rows);
+  const int yi = grid.yi, fi = grid.fi;
+  const Categories &cx = grid.cx, &cy = grid.cy, &cf = grid.cf;
+  const auto& cells = grid.cells;
   std::size_t w0 = (yi >= 0 ? s.plot.y.size() : 0), w = 6;
   for (const std::string& l : cy.labels) w0 = std::max(w0, l.size());
   for (const std::string& l : cx.labels) w = std::max(w, l.size() + 1);
