@@ -88,6 +88,10 @@ void check_journal(const fs::path& p, const std::string& expected_first) {
                      first + "'; it is another study's or another backend's: use another -o");
 }
 
+void sort_by_run(std::vector<RunRow>& rows) {
+  std::sort(rows.begin(), rows.end(), [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
+}
+
 }  // namespace
 
 std::string shard_name(int shard, int count) { return "shard-" + std::to_string(shard) + "-of-" + std::to_string(count); }
@@ -168,6 +172,7 @@ SweepReport run_sweep(const Study& study, const SweepOptions& o) {
   }
   std::fclose(j);
   if (static_cast<long>(rows.size()) < rep.total) return rep;  // stopped: the journal keeps them
+  sort_by_run(rows);  // finished in any order; the summary and pictures read them in run order
 
   std::vector<std::pair<fs::path, std::string>> files{{result, runs_csv(study, rows)}};
   const std::string sidecar = sidecar_json(study, rep.backend);
@@ -284,6 +289,7 @@ MergeReport merge_shards(const std::string& dir_text, bool plots) {
     if (static_cast<long>(part.size()) != expected)
       throw SweepError(csv.string() + ": error: expected " + std::to_string(expected) + " runs, found " + std::to_string(part.size()));
   }
+  sort_by_run(rows);
   MergeReport rep;
   rep.shards = count;
   rep.runs = static_cast<long>(rows.size());
