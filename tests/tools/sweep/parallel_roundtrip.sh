@@ -19,19 +19,12 @@
 set -u
 umask 022
 
-if [ $# -ne 3 ]; then
-  echo "usage: $0 FURUTA STUDY WORKDIR" >&2
-  exit 2
-fi
-FURUTA=$(realpath "$1")
-STUDY=$(realpath "$2")
-mkdir -p "$3" || exit 1
-WORKDIR=$(realpath "$3")
+# shellcheck source=roundtrip_lib.sh
+. "$(dirname "$(realpath "$0")")/roundtrip_lib.sh"
+roundtrip_args "$@"
 N=5             # shards
 KILLED=2        # the shard interrupted mid-run
 LONG_SCALE=300  # the interrupted study's runs last this many times the study's
-# shellcheck source=roundtrip_lib.sh
-. "$(dirname "$(realpath "$0")")/roundtrip_lib.sh"
 
 [ -x "$FURUTA" ] || fail "$FURUTA: not an executable"
 [ -f "$STUDY" ] || fail "$STUDY: no such study file"
@@ -63,8 +56,7 @@ shards() {
 
 # --- the local reference -------------------------------------------------------------------------
 t0=$(date +%s.%N)
-"$FURUTA" sweep "$STUDY" -o "$WORKDIR/local" --quiet >"$WORKDIR/local.out" 2>&1 \
-  || fail "local run: $(tail -5 "$WORKDIR/local.out")"
+local_run "$STUDY" local
 note "local run: $(elapsed "$t0") s"
 
 # --- all shards ----------------------------------------------------------------------------------
@@ -81,8 +73,7 @@ same_as "$WORKDIR/local" "$P"
 LONG=$WORKDIR/long.yaml
 long_study "$STUDY" "$LONG" $LONG_SCALE
 t0=$(date +%s.%N)
-"$FURUTA" sweep "$LONG" -o "$WORKDIR/local-long" --quiet >"$WORKDIR/local-long.out" 2>&1 \
-  || fail "local run of $LONG: $(tail -5 "$WORKDIR/local-long.out")"
+local_run "$LONG" local-long
 note "local run of the study with runs $LONG_SCALE times as long: $(elapsed "$t0") s"
 K=$WORKDIR/killed
 mkdir -p "$K"

@@ -1,6 +1,27 @@
 # shellcheck shell=bash
 # What slurm_roundtrip.sh and parallel_roundtrip.sh share (sourced).
 
+# roundtrip_args "$@": the scripts' arguments FURUTA STUDY WORKDIR, as absolute paths in
+# $FURUTA, $STUDY and $WORKDIR (WORKDIR created).
+roundtrip_args() {
+  if [ $# -ne 3 ]; then
+    echo "usage: $0 FURUTA STUDY WORKDIR" >&2
+    exit 2
+  fi
+  FURUTA=$(realpath "$1")
+  STUDY=$(realpath "$2")
+  mkdir -p "$3" || exit 1
+  WORKDIR=$(realpath "$3")
+}
+
+# local_run STUDY NAME [LIMIT]: the reference, `furuta sweep STUDY -o $WORKDIR/NAME` on this
+# machine (its output in $WORKDIR/NAME.out), within LIMIT seconds (0 or none: no limit).
+local_run() {
+  local study=$1 name=$2 limit=${3:-0}
+  timeout "$limit" "$FURUTA" sweep "$study" -o "$WORKDIR/$name" --quiet >"$WORKDIR/$name.out" 2>&1 \
+    || fail "local run of $study (exit $?): $(tail -5 "$WORKDIR/$name.out")"
+}
+
 skip() { echo "SKIPPED: $*"; exit 77; }
 fail() { echo "FAILED: $*"; exit 1; }
 note() { echo "-- $*"; }

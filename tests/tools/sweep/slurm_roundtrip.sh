@@ -23,14 +23,9 @@
 set -u
 umask 022
 
-if [ $# -ne 3 ]; then
-  echo "usage: $0 FURUTA STUDY WORKDIR" >&2
-  exit 2
-fi
-FURUTA=$(realpath "$1")
-STUDY=$(realpath "$2")
-mkdir -p "$3" || exit 1
-WORKDIR=$(realpath "$3")
+# shellcheck source=roundtrip_lib.sh
+. "$(dirname "$(realpath "$0")")/roundtrip_lib.sh"
+roundtrip_args "$@"
 ARRAY=4         # array size of the round trip
 KILLED=2        # the element cancelled while running
 LONG_SCALE=300  # the cancelled array's runs last this many times the study's
@@ -39,8 +34,6 @@ LONG_SCALE=300  # the cancelled array's runs last this many times the study's
 DEADLINE=$(($(date +%s) + 540))
 left() { echo $((DEADLINE - $(date +%s))); }
 
-# shellcheck source=roundtrip_lib.sh
-. "$(dirname "$(realpath "$0")")/roundtrip_lib.sh"
 
 [ -x "$FURUTA" ] || fail "$FURUTA: not an executable"
 [ -f "$STUDY" ] || fail "$STUDY: no such study file"
@@ -248,8 +241,7 @@ write_script() {
 
 # --- 3. the local reference ----------------------------------------------------------------------
 t0=$(date +%s.%N)
-timeout "$(left)" "$FURUTA" sweep "$STUDY" -o "$WORKDIR/local" --quiet \
-  >"$WORKDIR/local.out" 2>&1 || fail "local run (exit $?): $(tail -5 "$WORKDIR/local.out")"
+local_run "$STUDY" local "$(left)"
 note "local run: $(elapsed "$t0") s"
 
 # --- 4. the whole array --------------------------------------------------------------------------
@@ -273,9 +265,7 @@ same_as "$WORKDIR/local" "$C"
 LONG=$WORKDIR/long.yaml
 long_study "$STUDY" "$LONG" $LONG_SCALE
 t0=$(date +%s.%N)
-timeout "$(left)" "$FURUTA" sweep "$LONG" -o "$WORKDIR/local-long" --quiet \
-  >"$WORKDIR/local-long.out" 2>&1 \
-  || fail "local run of $LONG (exit $?): $(tail -5 "$WORKDIR/local-long.out")"
+local_run "$LONG" local-long "$(left)"
 note "local run of the study with runs $LONG_SCALE times as long: $(elapsed "$t0") s"
 K=$WORKDIR/cluster-killed
 mkdir -p "$K"
