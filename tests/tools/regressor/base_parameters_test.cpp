@@ -9,25 +9,13 @@
 #include <chrono>
 #include <random>
 
+#include "regressor_test_util.hpp"
+
 namespace furuta {
 namespace {
 
 ModelSpec example(const std::string& name) {
   return load_spec(std::string(FURUTA_SOURCE_DIR) + "/examples/" + name + ".yaml");
-}
-
-// Singular values of the column-scaled stack; rank = those above 1e-9 of the largest.
-int svd_rank(const Eigen::MatrixXd& A) {
-  Eigen::MatrixXd S(A.rows(), 0);
-  for (Eigen::Index k = 0; k < A.cols(); ++k)
-    if (A.col(k).norm() > 0) {
-      S.conservativeResize(Eigen::NoChange, S.cols() + 1);
-      S.col(S.cols() - 1) = A.col(k) / A.col(k).norm();
-    }
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(S).singularValues();
-  int rank = 0;
-  for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-9 * sv[0];
-  return rank;
 }
 
 void check_example(const std::string& name) {
@@ -38,7 +26,7 @@ void check_example(const std::string& name) {
   const auto t2 = std::chrono::steady_clock::now();
   const RegressorEvaluator E(r);
   const Eigen::MatrixXd A = stacked_regressor(E, r.n, 3 * r.p, 99);
-  EXPECT_EQ(static_cast<int>(b.base.size()), svd_rank(A)) << name;
+  EXPECT_EQ(static_cast<int>(b.base.size()), test::svd_rank(A)) << name;
   EXPECT_EQ(static_cast<int>(b.base.size()), b.rank) << name;
   // Y π = Y_base π_base, with π_base from the β values.
   const Eigen::VectorXd pi = regressor_parameter_values(r);

@@ -14,6 +14,8 @@
 #include "furuta/modeler/base_parameters.hpp"
 #include "furuta/tools/program_model.hpp"
 
+#include "regressor_test_util.hpp"
+
 namespace furuta {
 namespace {
 
@@ -35,19 +37,6 @@ std::string general_spec(bool modified, bool twisted) {
          " link: {mass: 0.12, com: [-0.23, 0.011, 0.007], inertia: " + I2 + "}}\n"
          "  - {name: link2, a: 0.3," + t2 + " friction: 0.001,"
          " link: {mass: 0.07, com: [-0.14, -0.006, 0.009], inertia: " + I2 + "}}\n";
-}
-
-int svd_rank(const Eigen::MatrixXd& A) {
-  Eigen::MatrixXd S(A.rows(), 0);
-  for (Eigen::Index k = 0; k < A.cols(); ++k)
-    if (A.col(k).norm() > 0) {
-      S.conservativeResize(Eigen::NoChange, S.cols() + 1);
-      S.col(S.cols() - 1) = A.col(k) / A.col(k).norm();
-    }
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(S).singularValues();
-  int rank = 0;
-  for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-9 * sv[0];
-  return rank;
 }
 
 void check(bool modified, bool twisted, int states) {
@@ -91,7 +80,7 @@ void check(bool modified, bool twisted, int states) {
   }
   const BaseParameters b = find_base_parameters(r);
   const Eigen::MatrixXd A = stacked_regressor(E, n, 3 * r.p, 77);
-  EXPECT_EQ(static_cast<int>(b.base.size()), svd_rank(A));
+  EXPECT_EQ(static_cast<int>(b.base.size()), test::svd_rank(A));
   Eigen::VectorXd rand_pi(r.p);
   for (int k = 0; k < r.p; ++k) rand_pi[k] = U(rng);
   for (const Eigen::VectorXd& p : {pi, rand_pi}) {
